@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(doaslam VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" DOASLAM_TOP_LEVEL)
+option(DOASLAM_BUILD_TESTS "Build the GoogleTest suites" ${DOASLAM_TOP_LEVEL})
+option(DOASLAM_BUILD_BENCH "Build the Google Benchmark programs" OFF)
+option(DOASLAM_BUILD_SIM "Build the simulator (needs MuJoCo and OSMesa)" ON)
+option(DOASLAM_WERROR "Treat warnings as errors" OFF)
+set(DOASLAM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+
+include(cmake/doaslam_helpers.cmake)
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d)
+pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
+pkg_check_modules(SAMPLERATE REQUIRED IMPORTED_TARGET samplerate)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+if(DOASLAM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+endif()
+
+add_subdirectory(libdoaslam)
+add_subdirectory(dataset)
+
+add_subdirectory(apps)
+if(DOASLAM_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(DOASLAM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

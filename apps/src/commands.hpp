@@ -1,0 +1,12 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+// Each subcommand registers itself on the root CLI11 app; its callback runs the command.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace doaslam::apps {
+
+void RegisterInfoCommand(CLI::App& app);
+
+}  // namespace doaslam::apps

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+// The doaslam command line. Exit codes: 0 ok, 1 runtime failure, 2 bad usage or bad input.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+#include "doaslam/error.hpp"
+#include "doaslam/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"doaslam: audio-visual dynamic SLAM toolkit (DOA-masked RGB-D odometry)", "doaslam"};
+  app.set_version_flag("--version", std::string("doaslam ") + doaslam::kVersion);
+  app.require_subcommand(1);
+  doaslam::apps::RegisterInfoCommand(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const doaslam::IoError& e) {
+    std::cerr << "doaslam: error: " << e.what() << "\n";
+    return 2;
+  } catch (const doaslam::InputError& e) {
+    std::cerr << "doaslam: error: " << e.what() << "\n";
+    return 2;
+  } catch (const doaslam::ConfigError& e) {
+    std::cerr << "doaslam: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "doaslam: failed: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

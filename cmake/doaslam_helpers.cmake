@@ -1,0 +1,48 @@
+# Shared CMake functions: target defaults and test registration.
+
+if(DOASLAM_SANITIZE)
+  add_compile_options(-fsanitize=${DOASLAM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${DOASLAM_SANITIZE})
+endif()
+
+# Language standard, warnings and debug-only NaN initialisation of Eigen matrices.
+function(doaslam_target_defaults tgt)
+  target_compile_features(${tgt} PUBLIC cxx_std_20)
+  set_target_properties(${tgt} PROPERTIES CXX_EXTENSIONS OFF)
+  target_compile_options(${tgt} PRIVATE -Wall -Wextra -Wconversion -pedantic)
+  if(DOASLAM_WERROR)
+    target_compile_options(${tgt} PRIVATE -Werror)
+  endif()
+  target_compile_definitions(${tgt} PRIVATE $<$<CONFIG:Debug>:EIGEN_INITIALIZE_MATRICES_BY_NAN>)
+endfunction()
+
+# doaslam_add_library(NAME <name> SRCS ... PUBLIC_LINK ... PRIVATE_LINK ...)
+# Creates doaslam_<name> with alias doaslam::<name>, exposing only its own include/ directory.
+function(doaslam_add_library)
+  cmake_parse_arguments(ARG "" "NAME" "SRCS;PUBLIC_LINK;PRIVATE_LINK" ${ARGN})
+  add_library(doaslam_${ARG_NAME} ${ARG_SRCS})
+  add_library(doaslam::${ARG_NAME} ALIAS doaslam_${ARG_NAME})
+  target_include_directories(doaslam_${ARG_NAME}
+    PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(doaslam_${ARG_NAME} PUBLIC ${ARG_PUBLIC_LINK} PRIVATE ${ARG_PRIVATE_LINK})
+  doaslam_target_defaults(doaslam_${ARG_NAME})
+endfunction()
+
+# doaslam_add_test(MODULE <module> NAME <name> SRCS ... LINK ... [LABELS ...])
+# Registers one gtest binary per module; each test case becomes a ctest named <module>/<Suite.Case>.
+# Tests run from the repository root, so shared data is reached as ../shared/data/... .
+function(doaslam_add_test)
+  cmake_parse_arguments(ARG "" "MODULE" "SRCS;LINK;LABELS" ${ARGN})
+  set(tgt ${ARG_MODULE}_tests)
+  add_executable(${tgt} ${ARG_SRCS})
+  target_link_libraries(${tgt} PRIVATE ${ARG_LINK} GTest::gtest GTest::gtest_main)
+  target_include_directories(${tgt} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  doaslam_target_defaults(${tgt})
+  include(GoogleTest)
+  gtest_discover_tests(${tgt}
+    TEST_PREFIX "${ARG_MODULE}/"
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES LABELS "${ARG_MODULE};${ARG_LABELS}"
+    DISCOVERY_TIMEOUT 60)
+endfunction()

@@ -1,0 +1,12 @@
+configure_file(include/doaslam/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/doaslam/version.hpp @ONLY)
+
+doaslam_add_library(NAME core
+  SRCS
+    src/error.cpp
+    src/audio/array_geometry.cpp
+    src/audio/real_fft.cpp
+    src/audio/resample.cpp
+    src/geometry/pinhole_camera.cpp
+  PUBLIC_LINK Eigen3::Eigen
+  PRIVATE_LINK PkgConfig::SAMPLERATE PkgConfig::FFTW3F)
+target_include_directories(doaslam_core PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/include)

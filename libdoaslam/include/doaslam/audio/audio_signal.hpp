@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+#pragma once
+
+#include <Eigen/Core>
+
+namespace doaslam {
+
+/// Multichannel audio. `samples` is channels x frames, column-major, so its memory is interleaved
+/// (frame 0 of every channel, then frame 1, ...), the layout libsndfile and libsamplerate use.
+struct AudioSignal {
+  double sample_rate_hz = 16000.0;  // samples per second per channel
+  Eigen::MatrixXf samples;          // channels x frames, full scale = 1.0
+
+  int NumChannels() const { return static_cast<int>(samples.rows()); }
+  Eigen::Index NumFrames() const { return samples.cols(); }
+  double Duration_s() const { return static_cast<double>(samples.cols()) / sample_rate_hz; }
+};
+
+/// Converts `in` to `target_rate_hz` with libsamplerate's best sinc converter.
+/// Throws InputError for a non-positive or non-finite rate or an empty signal.
+AudioSignal Resample(const AudioSignal& in, double target_rate_hz);
+
+}  // namespace doaslam

@@ -1,0 +1,7 @@
+doaslam_add_test(MODULE core
+  SRCS
+    audio/array_geometry_test.cpp
+    audio/real_fft_test.cpp
+    audio/resample_test.cpp
+    geometry/pinhole_camera_test.cpp
+  LINK doaslam::core)
