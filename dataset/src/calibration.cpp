@@ -144,6 +144,15 @@ Calibration ReadCalibration(const std::filesystem::path& file) {
   return calibration;
 }
 
+ArrayGeometry ReadArrayGeometry(const std::filesystem::path& file) {
+  const auto root = detail::LoadYamlFile(file);
+  root.RequireMap({"camera", "audio", "array", "T_cam_array"});
+  if (!root.Has("array")) {
+    throw InputError(root.Where() + "missing key 'array' (the microphone geometry block)");
+  }
+  return ReadArray(root.Child("array"));
+}
+
 void WriteCalibration(const std::filesystem::path& file, const Calibration& calibration) {
   calibration.Validate();
   const auto& cam = calibration.camera;

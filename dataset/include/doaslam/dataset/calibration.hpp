@@ -37,6 +37,10 @@ struct Calibration {
 /// naming "<file>:<line>: <key>".
 Calibration ReadCalibration(const std::filesystem::path& file);
 
+/// Reads the `array:` block of a geometry file (a calibration.yaml, or a file holding only that
+/// block). Throws InputError naming file:line when the block is missing or malformed.
+ArrayGeometry ReadArrayGeometry(const std::filesystem::path& file);
+
 /// Writes calibration.yaml (exact numbers, atomically).
 void WriteCalibration(const std::filesystem::path& file, const Calibration& calibration);
 

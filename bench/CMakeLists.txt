@@ -1,0 +1,8 @@
+# doaslam_add_bench(NAME <name> SRCS ... LINK ...): one Google Benchmark program per area.
+function(doaslam_add_bench)
+  cmake_parse_arguments(ARG "" "NAME" "SRCS;LINK" ${ARGN})
+  add_executable(${ARG_NAME} ${ARG_SRCS})
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LINK} benchmark::benchmark benchmark::benchmark_main)
+  doaslam_target_defaults(${ARG_NAME})
+endfunction()
+
