@@ -83,7 +83,8 @@ void WriteWav(const std::filesystem::path& file, const AudioSignal& signal) {
 }
 
 AudioStamp ReadAudioStamp(const std::filesystem::path& file) {
-  const auto lines = detail::DataLines(detail::ReadFile(file));
+  const std::string content = detail::ReadFile(file);
+  const auto lines = detail::DataLines(content);
   if (lines.size() != 1) {
     throw InputError(file.string() + ": expected one line 'timestamp_of_first_sample " +
                      "sample_rate_hz', found " + std::to_string(lines.size()) + " data lines");

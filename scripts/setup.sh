@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs the Debian packages doaslam needs (only those missing) and builds into build/.
+# Idempotent: prints nothing but a one-line status when there is nothing to do.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(cmake g++ make pkg-config libeigen3-dev libopencv-dev libfftw3-dev libsndfile1-dev
+  libsamplerate0-dev libmujoco-dev libosmesa6-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libceres-dev)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=()
+  [[ $(id -u) -ne 0 ]] && sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}" >/dev/null
+fi
+
+build_dir=${DOASLAM_BUILD_DIR:-build}
+jobs=$(nproc)
+log="$build_dir/build.log"
+mkdir -p "$build_dir"
+if [[ ! -f $build_dir/CMakeCache.txt ]]; then
+  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DDOASLAM_BUILD_BENCH=ON \
+    -DDOASLAM_WERROR="${DOASLAM_WERROR:-OFF}" "$@" >"$log" 2>&1 || { cat "$log"; exit 1; }
+fi
+if ! cmake --build "$build_dir" -j "$jobs" >"$log" 2>&1; then
+  grep -E "error|Error" -A4 "$log" | head -60
+  echo "setup: build failed; full log in $log" >&2
+  exit 1
+fi
+echo "setup: packages present, build in $build_dir up to date"

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Set-up if needed, then every test: the full suite, and the parser tests again under ASan+UBSan.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+
+jobs=$(nproc)
+ctest --test-dir build --output-on-failure -j "$jobs" "$@"
+
+# the file-format parsers face untrusted input: run their tests (fuzz included) under sanitizers
+asan_dir=build-asan
+if [[ ! -f $asan_dir/CMakeCache.txt ]]; then
+  cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDOASLAM_SANITIZE=address,undefined \
+    >/dev/null 2>&1 || { cmake -S . -B "$asan_dir" -DDOASLAM_SANITIZE=address,undefined; exit 1; }
+fi
+cmake --build "$asan_dir" -j "$jobs" --target dataset_tests >"$asan_dir/build.log" 2>&1 ||
+  { grep -E "error" -A4 "$asan_dir/build.log" | head -40; exit 1; }
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir "$asan_dir" --output-on-failure -j "$jobs" -R '^dataset/'

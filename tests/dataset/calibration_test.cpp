@@ -1,0 +1,136 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+#include "doaslam/dataset/calibration.hpp"
+
+#include <gtest/gtest.h>
+
+#include "doaslam/error.hpp"
+#include "support/temp_dir.hpp"
+
+namespace doaslam::dataset {
+namespace {
+
+using doaslam::testing::ExpectErrorContaining;
+using doaslam::testing::TempDir;
+
+Calibration FullCalibration() {
+  Calibration c;
+  c.camera = {.width = 320, .height = 240, .fx = 262.5, .fy = 261.25, .cx = 159.5, .cy = 119.75,
+              .distortion = {0.1, -0.2, 0.001, -0.002, 0.3}};
+  c.depth_scale = 1000.0;
+  c.audio = AudioFormat{.sample_rate_hz = 16000.0, .channels = 7};
+  c.array = AzureKinectArray();
+  c.cam_from_array = AzureKinectCamFromArray();
+  return c;
+}
+
+TEST(Calibration, WriteReadRoundTripIsExact) {
+  TempDir dir;
+  const Calibration written = FullCalibration();
+  WriteCalibration(dir.Path() / "calibration.yaml", written);
+  const Calibration read = ReadCalibration(dir.Path() / "calibration.yaml");
+  EXPECT_EQ(read.camera, written.camera);
+  EXPECT_EQ(read.depth_scale, written.depth_scale);
+  EXPECT_EQ(read.audio, written.audio);
+  ASSERT_TRUE(read.array.has_value());
+  EXPECT_EQ(read.array->name, "azure-kinect");
+  EXPECT_EQ(read.array->mic_positions_m, written.array->mic_positions_m);
+  EXPECT_TRUE(read.cam_from_array.matrix().isApprox(written.cam_from_array.matrix(), 1e-15));
+}
+
+TEST(Calibration, BuiltinArrayByNameAndDefaults) {
+  TempDir dir;
+  const auto file = dir.Write("c.yaml",
+                              "camera: {width: 640, height: 480, fx: 500, fy: 500, cx: 320, cy: 240}\n"
+                              "array: {name: azure-kinect}\n");
+  const Calibration c = ReadCalibration(file);
+  EXPECT_EQ(c.depth_scale, 5000.0);
+  EXPECT_FALSE(c.camera.HasDistortion());
+  ASSERT_TRUE(c.array.has_value());
+  EXPECT_EQ(c.array->NumMics(), 7);
+  EXPECT_TRUE(c.cam_from_array.isApprox(AzureKinectCamFromArray()));
+  EXPECT_EQ(ReadArrayGeometry(file).NumMics(), 7);
+}
+
+struct BadCalibration {
+  std::string name;
+  std::string yaml;
+  std::vector<std::string> parts;  // substrings the message must contain
+};
+
+class BadCalibrationTest : public ::testing::TestWithParam<BadCalibration> {};
+
+TEST_P(BadCalibrationTest, MessageNamesFileLineAndKey) {
+  TempDir dir;
+  const auto file = dir.Write("calibration.yaml", GetParam().yaml);
+  try {
+    ReadCalibration(file);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    for (const auto& part : GetParam().parts) {
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos)
+          << "message: " << e.what() << "\nmissing: " << part;
+    }
+  }
+}
+
+constexpr const char* kCameraHead = "camera:\n  width: 640\n  height: 480\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadCalibrationTest,
+    ::testing::Values(
+        BadCalibration{"unknown_key",
+                       std::string(kCameraHead) + "  fxx: 500\n  fy: 500\n  cx: 320\n  cy: 240\n",
+                       {"calibration.yaml:4: unknown key 'fxx' in camera"}},
+        BadCalibration{"missing_key", std::string(kCameraHead) + "  fy: 500\n  cx: 320\n  cy: 240\n",
+                       {"calibration.yaml:2: camera: missing key 'fx'"}},
+        BadCalibration{"not_a_number",
+                       std::string(kCameraHead) + "  fx: abc\n  fy: 500\n  cx: 320\n  cy: 240\n",
+                       {"calibration.yaml:4: camera.fx: expected a number, got 'abc'"}},
+        BadCalibration{"negative_focal",
+                       std::string(kCameraHead) + "  fx: -5\n  fy: 500\n  cx: 320\n  cy: 240\n",
+                       {"calibration.yaml:2", "PinholeCamera::fx = -5"}},
+        BadCalibration{"short_distortion",
+                       std::string(kCameraHead) +
+                           "  fx: 5\n  fy: 5\n  cx: 3\n  cy: 2\n  distortion: [0, 0]\n",
+                       {"calibration.yaml:8: camera.distortion: expected 5 numbers, got 2"}},
+        BadCalibration{"top_level_typo",
+                       std::string(kCameraHead) + "  fx: 5\n  fy: 5\n  cx: 3\n  cy: 2\nadio: {}\n",
+                       {"calibration.yaml:8: unknown key 'adio'"}},
+        BadCalibration{"channel_mismatch",
+                       std::string(kCameraHead) +
+                           "  fx: 5\n  fy: 5\n  cx: 3\n  cy: 2\naudio: {sample_rate_hz: 16000, "
+                           "channels: 4}\narray: {name: azure-kinect}\n",
+                       {"calibration.yaml:8", "audio has 4 channels but the array has 7"}},
+        BadCalibration{"not_rigid",
+                       std::string(kCameraHead) +
+                           "  fx: 5\n  fy: 5\n  cx: 3\n  cy: 2\nT_cam_array: [2, 0, 0, 0, 0, 1, 0, "
+                           "0, 0, 0, 1, 0, 0, 0, 0, 1]\n",
+                       {"calibration.yaml:8: T_cam_array: expected a rigid 4x4 transform"}},
+        BadCalibration{"one_mic",
+                       std::string(kCameraHead) +
+                           "  fx: 5\n  fy: 5\n  cx: 3\n  cy: 2\narray:\n  name: mono\n  "
+                           "mic_positions_m: [[0, 0, 0]]\n",
+                       {"calibration.yaml:9: array: ", "1 microphone(s); at least 2 are needed"}},
+        BadCalibration{"syntax", "camera: [1, 2\n", {"calibration.yaml:", "YAML syntax error"}}),
+    [](const auto& info) { return info.param.name; });
+
+TEST(TumDefaultCalibration, ChosenByFolderName) {
+  std::string note;
+  const Calibration fr1 = TumDefaultCalibration("/data/rgbd_dataset_freiburg1_xyz", &note);
+  EXPECT_EQ(fr1.camera.fx, 517.3);
+  EXPECT_EQ(fr1.camera.distortion[0], 0.2624);
+  EXPECT_NE(note.find("freiburg1"), std::string::npos);
+
+  const Calibration fr3 = TumDefaultCalibration("/data/fr3_walking_xyz/", &note);
+  EXPECT_EQ(fr3.camera.fx, 535.4);
+  EXPECT_FALSE(fr3.camera.HasDistortion());
+
+  const Calibration ros = TumDefaultCalibration("/data/my_recording", &note);
+  EXPECT_EQ(ros.camera.fx, 525.0);
+  EXPECT_EQ(ros.camera.cx, 319.5);
+  EXPECT_EQ(note.rfind("warning:", 0), 0u) << note;
+}
+
+}  // namespace
+}  // namespace doaslam::dataset
