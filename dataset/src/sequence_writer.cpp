@@ -24,7 +24,11 @@ std::string FileStamp(double t_s) {
 }
 
 fs::path Sibling(const fs::path& dir, const std::string& suffix) {
-  return dir.parent_path() / ("." + dir.filename().string() + suffix + std::to_string(getpid()));
+  std::string name = ".";
+  name += dir.filename().string();
+  name += suffix;
+  name += std::to_string(getpid());
+  return dir.parent_path() / name;
 }
 
 }  // namespace
