@@ -1,5 +1,6 @@
 add_executable(doaslam
   src/main.cpp
+  src/eval_command.cpp
   src/info_command.cpp)
-target_link_libraries(doaslam PRIVATE doaslam::dataset CLI11::CLI11)
+target_link_libraries(doaslam PRIVATE doaslam::dataset doaslam::eval nlohmann_json::nlohmann_json CLI11::CLI11)
 doaslam_target_defaults(doaslam)

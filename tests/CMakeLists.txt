@@ -1,1 +1,4 @@
 add_subdirectory(libdoaslam)
+add_subdirectory(dataset)
+add_subdirectory(eval)
+add_subdirectory(apps)

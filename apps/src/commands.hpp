@@ -8,5 +8,6 @@
 namespace doaslam::apps {
 
 void RegisterInfoCommand(CLI::App& app);
+void RegisterEvalCommand(CLI::App& app);
 
 }  // namespace doaslam::apps

@@ -91,4 +91,36 @@ TEST(Cli, InfoOnBadInputExitsWith2AndNamesTheProblem) {
   EXPECT_TRUE(Contains(bad.output, "groundtruth.txt:2: expected 8 numbers, got 7")) << bad.output;
 }
 
+TEST(Cli, EvalAteAndRpeOnTheTumGroundTruth) {
+  const std::string gt = "../shared/data/tum_fr1_xyz_120/groundtruth.txt";
+  const CliRun ate = Doaslam("eval ate " + gt + " " + gt);
+  ASSERT_EQ(ate.exit_code, 0) << ate.output;
+  EXPECT_TRUE(Contains(ate.output, "ate.rmse 0.000000 m")) << ate.output;
+  EXPECT_TRUE(Contains(ate.output, "ate.pairs 497")) << ate.output;
+  const CliRun json = Doaslam("eval ate " + gt + " " + gt + " --json");
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  for (const char* key : {"\"rmse\"", "\"mean\"", "\"median\"", "\"std\"", "\"min\"", "\"max\"", "\"pairs\": 497"}) {
+    EXPECT_TRUE(Contains(json.output, key)) << key << " in " << json.output;
+  }
+  const CliRun rpe = Doaslam("eval rpe " + gt + " " + gt + " --delta 1 --delta-unit s");
+  ASSERT_EQ(rpe.exit_code, 0) << rpe.output;
+  EXPECT_TRUE(Contains(rpe.output, "rpe.trans.rmse 0.000000 m")) << rpe.output;
+  EXPECT_TRUE(Contains(rpe.output, "rpe.rot.rmse 0.000000 deg")) << rpe.output;
+}
+
+TEST(Cli, EvalRejectsBadInputWithExit2) {
+  doaslam::testing::TempDir tmp;
+  const auto gt = tmp.Write("gt.txt", "1 0 0 0 0 0 0 1\n2 1 0 0 0 0 0 1\n3 2 0 1 0 0 0 1\n");
+  const auto bad = tmp.Write("est.txt", "1 0 0 0 0 0 0 1\n2 1 0 0 0 0 1\n");
+  const CliRun parse = Doaslam("eval ate " + gt.string() + " " + bad.string());
+  EXPECT_EQ(parse.exit_code, 2);
+  EXPECT_TRUE(Contains(parse.output, "est.txt:2: expected 8 numbers, got 7")) << parse.output;
+  const auto late = tmp.Write("late.txt", "11 0 0 0 0 0 0 1\n12 1 0 0 0 0 0 1\n13 2 0 1 0 0 0 1\n");
+  const CliRun no_overlap = Doaslam("eval ate " + gt.string() + " " + late.string());
+  EXPECT_EQ(no_overlap.exit_code, 2);
+  EXPECT_TRUE(Contains(no_overlap.output, "only 0 pose pair(s) match")) << no_overlap.output;
+  EXPECT_FALSE(Contains(no_overlap.output, "nan")) << no_overlap.output;
+  EXPECT_EQ(Doaslam("eval ate " + gt.string() + " " + gt.string() + " --align affine").exit_code, 2);
+}
+
 }  // namespace

@@ -1,0 +1,6 @@
+doaslam_add_library(NAME eval
+  SRCS
+    src/error_statistics.cpp
+    src/trajectory_error.cpp
+    src/umeyama.cpp
+  PUBLIC_LINK doaslam::dataset doaslam::core)
