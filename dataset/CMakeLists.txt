@@ -4,6 +4,7 @@ doaslam_add_library(NAME dataset
     src/atomic_file.cpp
     src/audio_io.cpp
     src/calibration.cpp
+    src/doa_estimates.cpp
     src/doa_groundtruth.cpp
     src/image_io.cpp
     src/objects.cpp

@@ -1,5 +1,7 @@
 doaslam_add_library(NAME eval
   SRCS
+    src/assignment.cpp
+    src/doa_metrics.cpp
     src/error_statistics.cpp
     src/trajectory_error.cpp
     src/umeyama.cpp

@@ -2,6 +2,7 @@
 // Copyright (c) doaslam authors
 // `doaslam eval ate|rpe GT EST`: trajectory error with the TUM benchmark's definitions.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -9,7 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "doaslam/dataset/doa_estimates.hpp"
+#include "doaslam/dataset/doa_groundtruth.hpp"
 #include "doaslam/dataset/trajectory_io.hpp"
+#include "doaslam/eval/doa_metrics.hpp"
 #include "doaslam/eval/trajectory_error.hpp"
 
 namespace doaslam::apps {
@@ -24,6 +28,7 @@ struct EvalArgs {
   double scale = 1.0;
   double delta = 1.0;
   std::string delta_unit = "s";
+  double gate_deg = 30.0;
   bool json = false;
 };
 
@@ -96,6 +101,56 @@ void RunRpe(const EvalArgs& args) {
   std::printf("rpe.pairs %zu\n", r.translation_m.count);
 }
 
+std::string Or(bool defined, double value, const char* format) {
+  if (!defined) return "n/a";
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), format, value);
+  return buffer;
+}
+
+nlohmann::json ToJson(const eval::DoaMetrics& m) {
+  nlohmann::json j{{"gate_deg", m.gate_deg}, {"frames", m.frames}, {"truths", m.truths},
+                   {"estimates", m.estimates}, {"matched", m.matched},
+                   {"miss_rate", m.miss_rate}, {"false_alarm_rate", m.false_alarm_rate},
+                   {"false_alarms_per_s", m.false_alarms_per_s}, {"ospa1_deg", m.ospa1_deg},
+                   {"ospa2_deg", m.ospa2_deg}, {"duration_s", m.duration_s}};
+  j["mae_deg"] = m.matched ? nlohmann::json(m.mae_deg) : nlohmann::json(nullptr);
+  j["precision"] = m.estimates ? nlohmann::json(m.precision) : nlohmann::json(nullptr);
+  for (const auto& [id, pd] : m.detection_probability) j["detection_probability"][std::to_string(id)] = pd;
+  return j;
+}
+
+void RunDoa(const EvalArgs& args) {
+  std::filesystem::path gt_file = args.groundtruth;
+  if (std::filesystem::is_directory(gt_file)) gt_file /= "doa_groundtruth.txt";
+  const auto gt = dataset::ReadDoaGroundTruth(gt_file);
+  const auto est = dataset::ReadDoaEstimates(args.estimate);
+  std::vector<double> gates{args.gate_deg};
+  if (args.gate_deg != 15.0) gates.push_back(15.0);  // LOCATA's 30 and Li et al.'s 15 (doa.md §7.2)
+  nlohmann::json json_out;
+  for (double gate : gates) {
+    const eval::DoaMetrics m = eval::ComputeDoaMetrics(gt, est, {.gate_deg = gate});
+    const std::string p = "doa.gate" + Or(true, gate, "%g") + ".";
+    if (args.json) {
+      json_out["gates"].push_back(ToJson(m));
+      continue;
+    }
+    if (gate == gates.front()) {
+      std::printf("doa.frames %zu\ndoa.truths %zu\ndoa.estimates %zu\ndoa.duration %.3f s\n",
+                  m.frames, m.truths, m.estimates, m.duration_s);
+      std::printf("doa.ospa1 %.3f deg\ndoa.ospa2 %.3f deg\n", m.ospa1_deg, m.ospa2_deg);
+    }
+    std::printf("%smae %s deg\n", p.c_str(), Or(m.matched > 0, m.mae_deg, "%.3f").c_str());
+    std::printf("%smiss_rate %.4f\n%sfalse_alarm_rate %.4f\n%sfalse_alarms_per_s %.3f\n",
+                p.c_str(), m.miss_rate, p.c_str(), m.false_alarm_rate, p.c_str(), m.false_alarms_per_s);
+    std::printf("%sprecision %s\n", p.c_str(), Or(m.estimates > 0, m.precision, "%.4f").c_str());
+    for (const auto& [id, pd] : m.detection_probability) {
+      std::printf("%sdetection_probability.source%d %.4f\n", p.c_str(), id, pd);
+    }
+  }
+  if (args.json) std::cout << json_out.dump(2) << "\n";
+}
+
 }  // namespace
 
 void RegisterEvalCommand(CLI::App& app) {
@@ -118,6 +173,17 @@ void RegisterEvalCommand(CLI::App& app) {
   rpe->add_option("--delta-unit", rpe_args->delta_unit, "s (seconds) or f (frames)")
       ->check(CLI::IsMember({"s", "f"}));
   rpe->callback([rpe_args] { RunRpe(*rpe_args); });
+
+  auto doa_args = std::make_shared<EvalArgs>();
+  auto* doa = eval_cmd->add_subcommand("doa", "DOA metrics: MAE, miss and false-alarm rates, OSPA");
+  doa->add_option("GT", doa_args->groundtruth, "doa_groundtruth.txt, or a sequence folder holding it")
+      ->required()->check(CLI::ExistingPath);
+  doa->add_option("EST", doa_args->estimate, "doa.txt (timestamp_s azimuth_deg weight)")
+      ->required()->check(CLI::ExistingFile);
+  doa->add_option("--gate", doa_args->gate_deg, "assignment gate in degrees (15 is also reported)")
+      ->check(CLI::Range(0.001, 180.0));
+  doa->add_flag("--json", doa_args->json, "print one JSON object instead of lines");
+  doa->callback([doa_args] { RunDoa(*doa_args); });
 }
 
 }  // namespace doaslam::apps

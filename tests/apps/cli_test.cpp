@@ -123,4 +123,26 @@ TEST(Cli, EvalRejectsBadInputWithExit2) {
   EXPECT_EQ(Doaslam("eval ate " + gt.string() + " " + gt.string() + " --align affine").exit_code, 2);
 }
 
+TEST(Cli, EvalDoaReportsBothGatesAndRejectsBadFiles) {
+  doaslam::testing::TempDir tmp;
+  const auto gt = tmp.Write("doa_groundtruth.txt", "0.008 1 179 0 2\n0.016 1 179 0 2\n");
+  const auto est = tmp.Write("doa.txt", "0.008 -179 0.9\n0.016 89 0.5\n0.024 10 0.4\n");
+  const CliRun run = Doaslam("eval doa " + tmp.Path().string() + " " + est.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(Contains(run.output, "doa.gate30.mae 2.000 deg")) << run.output;
+  EXPECT_TRUE(Contains(run.output, "doa.gate15.miss_rate 0.5000")) << run.output;
+  EXPECT_TRUE(Contains(run.output, "doa.ospa1 20.667 deg")) << run.output;
+  const auto empty = tmp.Write("none.txt", "# nothing detected\n");
+  const CliRun none = Doaslam("eval doa " + gt.string() + " " + empty.string());
+  ASSERT_EQ(none.exit_code, 0) << none.output;
+  EXPECT_TRUE(Contains(none.output, "doa.gate30.mae n/a deg")) << none.output;
+  EXPECT_TRUE(Contains(none.output, "doa.gate30.miss_rate 1.0000")) << none.output;
+  EXPECT_FALSE(Contains(none.output, "nan")) << none.output;
+  const auto bad = tmp.Write("bad.txt", "0.008 190 0.9\n");
+  const CliRun rejected = Doaslam("eval doa " + gt.string() + " " + bad.string());
+  EXPECT_EQ(rejected.exit_code, 2);
+  EXPECT_TRUE(Contains(rejected.output, "bad.txt:1: azimuth_deg 190 is outside (-180, 180]"))
+      << rejected.output;
+}
+
 }  // namespace
