@@ -6,7 +6,11 @@ doaslam_add_library(NAME core
     src/audio/array_geometry.cpp
     src/audio/real_fft.cpp
     src/audio/resample.cpp
+    src/fusion/azimuth_projection.cpp
+    src/fusion/doa_time_association.cpp
+    src/fusion/sound_zone.cpp
     src/geometry/pinhole_camera.cpp
-  PUBLIC_LINK Eigen3::Eigen
+  PUBLIC_LINK Eigen3::Eigen ${OpenCV_LIBS}
   PRIVATE_LINK PkgConfig::SAMPLERATE PkgConfig::FFTW3F)
 target_include_directories(doaslam_core PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/include)
+target_include_directories(doaslam_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

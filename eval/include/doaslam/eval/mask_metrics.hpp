@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+#pragma once
+
+#include <set>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace doaslam::eval {
+
+/// Pixel counts of a predicted mask against the ground-truth pixels of chosen objects, summed over
+/// frames. Ratios are defined only when their denominator is non-zero (see the Has* checks).
+struct MaskScores {
+  std::size_t predicted_px = 0;     // pixels the prediction marks
+  std::size_t truth_px = 0;         // pixels of the target objects
+  std::size_t intersection_px = 0;  // both
+  std::size_t union_px = 0;         // either
+
+  bool HasPrecision() const { return predicted_px > 0; }
+  bool HasRecall() const { return truth_px > 0; }
+  double Precision() const { return static_cast<double>(intersection_px) / static_cast<double>(predicted_px); }
+  double Recall() const { return static_cast<double>(intersection_px) / static_cast<double>(truth_px); }
+  double Iou() const { return union_px ? static_cast<double>(intersection_px) / static_cast<double>(union_px) : 0.0; }
+
+  /// Adds one frame: `predicted` is CV_8U (non-zero = masked), `instance_ids` CV_16U (mask/*.png);
+  /// pixels whose id is in `target_ids` are the truth. Throws InputError on size or type mismatch.
+  void Add(const cv::Mat& predicted, const cv::Mat& instance_ids, const std::set<int>& target_ids);
+};
+
+/// Share of `points_px` (e.g. the odometry's inlier keypoints) that lie on a moving object
+/// (instance id != 0). Points outside the image are ignored. Returns {on_moving, counted}.
+std::pair<std::size_t, std::size_t> CountOnMovingObjects(const std::vector<cv::Point2f>& points_px,
+                                                         const cv::Mat& instance_ids);
+
+}  // namespace doaslam::eval

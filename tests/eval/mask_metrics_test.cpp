@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+#include "doaslam/eval/mask_metrics.hpp"
+
+#include <gtest/gtest.h>
+
+#include "doaslam/error.hpp"
+
+namespace doaslam::eval {
+namespace {
+
+TEST(MaskScores, CountsAgainstChosenObjects) {
+  cv::Mat ids(10, 20, CV_16UC1, cv::Scalar(0));
+  ids(cv::Rect(0, 0, 5, 10)).setTo(1);   // sounding robot: 50 px
+  ids(cv::Rect(15, 0, 5, 10)).setTo(2);  // silent robot: 50 px
+  cv::Mat zone(10, 20, CV_8UC1, cv::Scalar(0));
+  zone(cv::Rect(2, 0, 8, 10)).setTo(255);  // columns 2..9: 80 px, 30 of them on robot 1
+  MaskScores s;
+  s.Add(zone, ids, {1});
+  EXPECT_EQ(s.predicted_px, 80u);
+  EXPECT_EQ(s.truth_px, 50u);
+  EXPECT_EQ(s.intersection_px, 30u);
+  EXPECT_EQ(s.union_px, 100u);
+  EXPECT_DOUBLE_EQ(s.Precision(), 30.0 / 80.0);
+  EXPECT_DOUBLE_EQ(s.Recall(), 0.6);
+  EXPECT_DOUBLE_EQ(s.Iou(), 0.3);
+  s.Add(zone, ids, {1});  // sums over frames
+  EXPECT_DOUBLE_EQ(s.Iou(), 0.3);
+  EXPECT_EQ(s.truth_px, 100u);
+
+  MaskScores empty;
+  empty.Add(cv::Mat(10, 20, CV_8UC1, cv::Scalar(0)), ids, {7});
+  EXPECT_FALSE(empty.HasPrecision());
+  EXPECT_FALSE(empty.HasRecall());
+  EXPECT_THROW(empty.Add(cv::Mat(5, 5, CV_8UC1), ids, {1}), InputError);
+}
+
+TEST(CountOnMovingObjects, IgnoresPointsOutsideTheImage) {
+  cv::Mat ids(10, 20, CV_16UC1, cv::Scalar(0));
+  ids(cv::Rect(0, 0, 5, 10)).setTo(3);
+  const auto [on, counted] = CountOnMovingObjects({{1.2f, 3.0f}, {10.0f, 3.0f}, {-4.0f, 1.0f}}, ids);
+  EXPECT_EQ(on, 1u);
+  EXPECT_EQ(counted, 2u);
+}
+
+}  // namespace
+}  // namespace doaslam::eval
