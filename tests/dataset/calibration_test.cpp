@@ -58,6 +58,9 @@ struct BadCalibration {
   std::vector<std::string> parts;  // substrings the message must contain
 };
 
+// gtest prints this in test names instead of the bytes of the struct
+void PrintTo(const BadCalibration& c, std::ostream* os) { *os << c.name; }
+
 class BadCalibrationTest : public ::testing::TestWithParam<BadCalibration> {};
 
 TEST_P(BadCalibrationTest, MessageNamesFileLineAndKey) {

@@ -52,6 +52,9 @@ struct FuzzTarget {
   std::function<void(const std::filesystem::path&)> parse;
 };
 
+// gtest prints this in test names instead of the bytes of the struct
+void PrintTo(const FuzzTarget& c, std::ostream* os) { *os << c.name; }
+
 class ParserFuzz : public ::testing::TestWithParam<FuzzTarget> {};
 
 TEST_P(ParserFuzz, OnlyDoaslamErrors) {

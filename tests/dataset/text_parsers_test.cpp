@@ -28,6 +28,9 @@ struct BadCase {
   std::string message;  // expected substring after "<file>:"
 };
 
+// gtest prints this in test names instead of the bytes of the struct
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+
 void Parse(const std::filesystem::path& path) {
   const std::string name = path.filename().string();
   if (name == "groundtruth.txt") {
