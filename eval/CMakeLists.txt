@@ -3,6 +3,7 @@ doaslam_add_library(NAME eval
     src/assignment.cpp
     src/doa_metrics.cpp
     src/error_statistics.cpp
+    src/leaderboard.cpp
     src/mask_metrics.cpp
     src/trajectory_error.cpp
     src/umeyama.cpp

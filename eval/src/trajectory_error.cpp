@@ -88,12 +88,11 @@ AteResult ComputeAte(const Trajectory& groundtruth, const Trajectory& estimate,
     result.alignment = UmeyamaAlignment(est, gt, options.alignment == Alignment::kSim3);
   }
   const auto& a = result.alignment;
-  std::vector<double> errors;
-  errors.reserve(pairs.size());
   for (Eigen::Index k = 0; k < n; ++k) {
-    errors.push_back((a.scale * a.R * est.col(k) + a.t - gt.col(k)).norm());
+    result.t_s.push_back(groundtruth[pairs[static_cast<std::size_t>(k)].first].t_s);
+    result.error_m.push_back((a.scale * a.R * est.col(k) + a.t - gt.col(k)).norm());
   }
-  result.translation_m = ComputeStatistics(std::move(errors));
+  result.translation_m = ComputeStatistics(result.error_m);
   return result;
 }
 

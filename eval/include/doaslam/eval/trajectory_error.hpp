@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "doaslam/dataset/association.hpp"
 #include "doaslam/eval/error_statistics.hpp"
@@ -27,6 +28,8 @@ struct AteOptions {
 struct AteResult {
   ErrorStatistics translation_m;  // ‖s R p_est + t − p_gt‖ over the matched pairs
   Similarity alignment;           // estimate -> ground truth
+  std::vector<double> t_s;        // ground-truth stamp of each matched pair
+  std::vector<double> error_m;    // its error, in the same order
 };
 
 /// Throws InputError when fewer than 3 pairs match (names the window and offset to try).

@@ -1,0 +1,183 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+#include "doaslam/eval/leaderboard.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <set>
+
+namespace doaslam::eval {
+
+namespace {
+
+std::string Num(double value, const char* format = "%.6g") {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), format, value);
+  return buffer;
+}
+
+template <typename T, typename F>
+std::string Opt(const std::optional<T>& value, F&& get, const char* format = "%.6g") {
+  return value ? Num(get(*value), format) : std::string();
+}
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+const MethodResult* Find(const std::vector<MethodResult>& results, const std::string& sequence,
+                         const std::string& method) {
+  for (const auto& r : results) {
+    if (r.sequence == sequence && r.method == method) return &r;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> Sequences(const std::vector<MethodResult>& results) {
+  std::vector<std::string> names;
+  for (const auto& r : results) {
+    if (std::find(names.begin(), names.end(), r.sequence) == names.end()) names.push_back(r.sequence);
+  }
+  return names;
+}
+
+std::string Header(const std::string& first, const std::vector<std::string>& columns) {
+  std::string h = "| " + first + " |", rule = "|---|";
+  for (const auto& c : columns) {
+    h += " " + c + " |";
+    rule += "---:|";
+  }
+  return h + "\n" + rule + "\n";
+}
+
+}  // namespace
+
+std::string LeaderboardCsv(const std::vector<MethodResult>& results) {
+  std::string csv =
+      "sequence,method,status,ate_rmse_m,ate_mean_m,ate_median_m,ate_max_m,rpe_trans_rmse_m,"
+      "rpe_rot_rmse_deg,frames,lost_frames,vo_fps,pipeline_fps,doa_realtime_factor,doa_mae_deg,"
+      "doa_miss_rate,doa_false_alarm_rate,zone_precision,zone_recall,zone_iou,"
+      "moving_inlier_share\n";
+  for (const auto& r : results) {
+    const auto stat = [](auto f) { return [f](const ErrorStatistics& s) { return f(s); }; };
+    csv += r.sequence + "," + r.method + "," + (r.failure.empty() ? "ok" : "failed") + ",";
+    csv += Opt(r.ate_m, stat([](const auto& s) { return s.rmse; })) + ",";
+    csv += Opt(r.ate_m, stat([](const auto& s) { return s.mean; })) + ",";
+    csv += Opt(r.ate_m, stat([](const auto& s) { return s.median; })) + ",";
+    csv += Opt(r.ate_m, stat([](const auto& s) { return s.max; })) + ",";
+    csv += Opt(r.rpe_trans_m, stat([](const auto& s) { return s.rmse; })) + ",";
+    csv += Opt(r.rpe_rot_deg, stat([](const auto& s) { return s.rmse; })) + ",";
+    csv += std::to_string(r.frames) + "," + std::to_string(r.lost_frames) + ",";
+    csv += Num(r.vo_fps) + "," + Num(r.pipeline_fps) + ",";
+    csv += (r.doa ? Num(r.doa_realtime_factor) : std::string()) + ",";
+    const bool has_mae = r.doa && r.doa->matched > 0;
+    csv += (has_mae ? Num(r.doa->mae_deg) : std::string()) + ",";
+    csv += Opt(r.doa, [](const DoaMetrics& m) { return m.miss_rate; }) + ",";
+    csv += Opt(r.doa, [](const DoaMetrics& m) { return m.false_alarm_rate; }) + ",";
+    const bool has_p = r.zones && r.zones->HasPrecision(), has_r = r.zones && r.zones->HasRecall();
+    csv += (has_p ? Num(r.zones->Precision()) : std::string()) + ",";
+    csv += (has_r ? Num(r.zones->Recall()) : std::string()) + ",";
+    csv += Opt(r.zones, [](const MaskScores& m) { return m.Iou(); }) + ",";
+    csv += Opt(r.moving_inlier_share, [](double v) { return v; }) + "\n";
+  }
+  return csv;
+}
+
+std::string LeaderboardMarkdown(const std::vector<MethodResult>& results,
+                                const std::vector<std::string>& methods) {
+  const auto sequences = Sequences(results);
+  std::string md = "### ATE RMSE (m), SE(3)-aligned, per sequence\n\n" + Header("sequence", methods);
+  for (const auto& seq : sequences) {
+    double best = 1e300;
+    for (const auto& m : methods) {
+      const auto* r = Find(results, seq, m);
+      if (r && r->ate_m) best = std::min(best, r->ate_m->rmse);
+    }
+    md += "| " + seq + " |";
+    for (const auto& m : methods) {
+      const auto* r = Find(results, seq, m);
+      if (!r) {
+        md += " |";
+      } else if (!r->failure.empty()) {
+        md += " failed |";
+      } else if (!r->ate_m) {
+        md += " n/a |";
+      } else {
+        const std::string cell = Num(r->ate_m->rmse, "%.4f");
+        md += r->ate_m->rmse == best ? " **" + cell + "** |" : " " + cell + " |";
+      }
+    }
+    md += "\n";
+  }
+
+  // speed per method: median over the sequences it ran on
+  md += "\n### Speed (median over sequences)\n\n| method | VO frames/s (1 thread) | pipeline "
+        "frames/s | DOA real-time factor | lost frames |\n|---|---:|---:|---:|---:|\n";
+  for (const auto& m : methods) {
+    std::vector<double> vo, pipe, rtf;
+    std::size_t lost = 0, frames = 0;
+    for (const auto& r : results) {
+      if (r.method != m || !r.failure.empty()) continue;
+      vo.push_back(r.vo_fps);
+      pipe.push_back(r.pipeline_fps);
+      if (r.doa) rtf.push_back(r.doa_realtime_factor);
+      lost += r.lost_frames;
+      frames += r.frames;
+    }
+    if (vo.empty()) continue;
+    md += "| " + m + " | " + Num(Median(vo), "%.1f") + " | " + Num(Median(pipe), "%.1f") + " | " +
+          (rtf.empty() ? std::string("–") : Num(Median(rtf), "%.4f")) + " | " +
+          std::to_string(lost) + " / " + std::to_string(frames) + " |\n";
+  }
+
+  // DOA metrics per method that produces DOA, mean over sequences
+  std::string doa_rows;
+  for (const auto& m : methods) {
+    std::vector<double> mae, miss, far, fas;
+    for (const auto& r : results) {
+      if (r.method != m || !r.doa) continue;
+      if (r.doa->matched) mae.push_back(r.doa->mae_deg);
+      miss.push_back(r.doa->miss_rate);
+      far.push_back(r.doa->false_alarm_rate);
+      fas.push_back(r.doa->false_alarms_per_s);
+    }
+    if (miss.empty()) continue;
+    const auto mean = [](const std::vector<double>& v) {
+      double s = 0.0;
+      for (double x : v) s += x;
+      return s / static_cast<double>(v.size());
+    };
+    doa_rows += "| " + m + " | " + (mae.empty() ? std::string("n/a") : Num(mean(mae), "%.2f")) +
+                " | " + Num(100.0 * mean(miss), "%.1f") + " | " + Num(100.0 * mean(far), "%.1f") +
+                " | " + Num(mean(fas), "%.2f") + " |\n";
+  }
+  if (!doa_rows.empty()) {
+    md += "\n### DOA (gate 30°, mean over sequences)\n\n| method | MAE (°) | miss (%) | false "
+          "alarms (% of truths) | false alarms / s |\n|---|---:|---:|---:|---:|\n" + doa_rows;
+  }
+
+  // sound zones and inliers on moving objects
+  std::string zone_rows;
+  for (const auto& m : methods) {
+    for (const auto& r : results) {
+      if (r.method != m || (!r.zones && !r.moving_inlier_share)) continue;
+      zone_rows += "| " + r.sequence + " | " + m + " | " +
+                   (r.zones && r.zones->HasRecall() ? Num(100.0 * r.zones->Recall(), "%.1f") : "–") +
+                   " | " +
+                   (r.zones && r.zones->HasPrecision() ? Num(100.0 * r.zones->Precision(), "%.1f") : "–") +
+                   " | " + (r.zones ? Num(100.0 * r.zones->Iou(), "%.1f") : "–") + " | " +
+                   (r.moving_inlier_share ? Num(100.0 * *r.moving_inlier_share, "%.2f") : "–") + " |\n";
+    }
+  }
+  if (!zone_rows.empty()) {
+    md += "\n### Masks against sounding robots, and inliers on moving objects\n\n| sequence | "
+          "method | zone recall (%) | zone precision (%) | zone IoU (%) | inliers on moving "
+          "objects (%) |\n|---|---|---:|---:|---:|---:|\n" + zone_rows;
+  }
+  return md;
+}
+
+}  // namespace doaslam::eval
