@@ -64,12 +64,18 @@ cv::Mat MetresToDepth(const cv::Mat& depth_m, double depth_scale) {
   return units;
 }
 
+std::vector<unsigned char> EncodePng(const cv::Mat& image) {
+  std::vector<uchar> bytes;
+  if (image.empty() || !cv::imencode(".png", image, bytes)) {
+    throw IoError("cannot encode a " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
+                  " image as PNG");
+  }
+  return bytes;
+}
+
 void WritePng(const std::filesystem::path& file, const cv::Mat& image) {
   detail::RequireParentDir(file);
-  std::vector<uchar> bytes;
-  if (!cv::imencode(".png", image, bytes)) {
-    throw IoError("cannot encode '" + file.string() + "' as PNG");
-  }
+  const std::vector<unsigned char> bytes = EncodePng(image);
   detail::WriteFileAtomic(file, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -20,6 +21,9 @@ cv::Mat DepthToMetres(const cv::Mat& depth_units, double depth_scale);
 
 /// Metres (CV_32F) to depth units (CV_16U), rounded; non-finite, <= 0 or out-of-range become 0.
 cv::Mat MetresToDepth(const cv::Mat& depth_m, double depth_scale);
+
+/// PNG bytes of an image (for embedding in reports). Throws IoError if encoding fails.
+std::vector<unsigned char> EncodePng(const cv::Mat& image);
 
 /// Writes a PNG atomically (lossless).
 void WritePng(const std::filesystem::path& file, const cv::Mat& image);
