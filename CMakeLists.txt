@@ -31,6 +31,7 @@ endif()
 
 add_subdirectory(libdoaslam)
 add_subdirectory(dataset)
+add_subdirectory(sim)
 add_subdirectory(eval)
 
 add_subdirectory(apps)

@@ -1,6 +1,7 @@
 add_executable(doaslam
   src/main.cpp
   src/eval_command.cpp
-  src/info_command.cpp)
-target_link_libraries(doaslam PRIVATE doaslam::dataset doaslam::eval nlohmann_json::nlohmann_json CLI11::CLI11)
+  src/info_command.cpp
+  src/rir_command.cpp)
+target_link_libraries(doaslam PRIVATE doaslam::dataset doaslam::eval nlohmann_json::nlohmann_json doaslam::sim CLI11::CLI11)
 doaslam_target_defaults(doaslam)

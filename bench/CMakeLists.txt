@@ -6,3 +6,5 @@ function(doaslam_add_bench)
   doaslam_target_defaults(${ARG_NAME})
 endfunction()
 
+doaslam_add_bench(NAME sim_bench SRCS sim_bench.cpp LINK doaslam::sim)
+target_include_directories(sim_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)

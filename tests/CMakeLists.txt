@@ -1,4 +1,5 @@
 add_subdirectory(libdoaslam)
 add_subdirectory(dataset)
+add_subdirectory(sim)
 add_subdirectory(eval)
 add_subdirectory(apps)

@@ -9,5 +9,6 @@ namespace doaslam::apps {
 
 void RegisterInfoCommand(CLI::App& app);
 void RegisterEvalCommand(CLI::App& app);
+void RegisterRirCommand(CLI::App& app);
 
 }  // namespace doaslam::apps

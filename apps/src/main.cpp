@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   doaslam::apps::RegisterInfoCommand(app);
   doaslam::apps::RegisterEvalCommand(app);
+  doaslam::apps::RegisterRirCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,233 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+// Fast image-source loop (acoustics.md §2, §4 item 1): the image enumeration is shared by all
+// microphones, the Hann-windowed sinc comes from a table with linear interpolation, and the images
+// are split over std::thread workers that each accumulate into their own buffer.
+#include "doaslam/sim/rir.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <thread>
+
+#include "doaslam/error.hpp"
+#include "windowed_sinc.hpp"
+
+namespace doaslam::sim {
+
+namespace {
+
+using detail::WindowedSincTable;
+
+// One reflected or translated copy of the source along one axis, in samples.
+struct AxisImage {
+  double coord;  // (1 − 2q)·s̃ + 2m·L̃
+  double refl;   // β_a1^|m − q| · β_a2^|m|
+  int order;     // |2m − q|
+};
+
+// Per-axis images of the Habets loop, m ∈ [−n, n], q ∈ {0, 1}; axes above max_order are dropped.
+std::vector<AxisImage> AxisImages(double s, double L, double beta1, double beta2, int n,
+                                  int max_order) {
+  std::vector<AxisImage> images;
+  for (int m = -n; m <= n; ++m) {
+    for (int q = 0; q <= 1; ++q) {
+      const int order = std::abs(2 * m - q);
+      if (max_order >= 0 && order > max_order) continue;
+      images.push_back({(1 - 2 * q) * s + 2.0 * m * L,
+                        std::pow(beta1, std::abs(m - q)) * std::pow(beta2, std::abs(m)), order});
+    }
+  }
+  return images;
+}
+
+struct LoopContext {
+  const RirOptions* options;
+  int num_samples;
+  const WindowedSincTable* sinc;
+  Eigen::Matrix3Xd mics;  // in samples
+  Eigen::Vector3d centre;
+  double radius;
+  Eigen::Vector3d look;
+  double rho;
+  double gain_scale;  // 1 / (4π·c·Ts)
+};
+
+// Adds the arrivals of every image whose x part has index ≡ worker (mod num_workers).
+void AccumulateImages(const LoopContext& ctx, const std::vector<AxisImage>& xs,
+                      const std::vector<AxisImage>& ys, const std::vector<AxisImage>& zs,
+                      int worker, int num_workers, std::vector<float>& out) {
+  const int N = ctx.num_samples;
+  const int M = static_cast<int>(ctx.mics.cols());
+  const int taps = ctx.sinc->Taps();
+  const int half = taps / 2;
+  const double reach = N + ctx.radius;
+  const double N2 = static_cast<double>(N) * N;
+  // microphone coordinates as separate arrays for the inner loop
+  std::vector<double> mic_x(static_cast<std::size_t>(M)), mic_y(mic_x.size()), mic_z(mic_x.size());
+  for (int m = 0; m < M; ++m) {
+    mic_x[static_cast<std::size_t>(m)] = ctx.mics(0, m);
+    mic_y[static_cast<std::size_t>(m)] = ctx.mics(1, m);
+    mic_z[static_cast<std::size_t>(m)] = ctx.mics(2, m);
+  }
+  const bool directional = ctx.rho < 1.0;
+  const double look_x = ctx.look.x(), look_y = ctx.look.y(), look_z = ctx.look.z();
+  for (std::size_t ix = static_cast<std::size_t>(worker); ix < xs.size();
+       ix += static_cast<std::size_t>(num_workers)) {
+    const AxisImage& ax = xs[ix];
+    const double dx = ax.coord - ctx.centre.x();
+    if (std::abs(dx) >= reach) continue;
+    for (const AxisImage& ay : ys) {
+      const double dy = ay.coord - ctx.centre.y();
+      if (dx * dx + dy * dy >= reach * reach) continue;
+      const double dxy2 = dx * dx + dy * dy;
+      for (const AxisImage& az : zs) {
+        const int order = ax.order + ay.order + az.order;
+        if (order < ctx.options->min_order) continue;
+        if (ctx.options->max_order >= 0 && order > ctx.options->max_order) continue;
+        const double dz = az.coord - ctx.centre.z();
+        if (dxy2 + dz * dz >= reach * reach) continue;
+        const double refl_scale = ax.refl * ay.refl * az.refl * ctx.gain_scale;
+        for (int m = 0; m < M; ++m) {
+          // receiver-to-image vector R and its length d in samples
+          const double Rx = ax.coord - mic_x[m], Ry = ay.coord - mic_y[m], Rz = az.coord - mic_z[m];
+          const double d2 = Rx * Rx + Ry * Ry + Rz * Rz;
+          if (d2 >= N2) continue;
+          const double d = std::sqrt(d2);
+          const double fd = std::floor(d);
+          if (fd >= N) continue;
+          const double inv_d = 1.0 / d;
+          double gain = refl_scale * inv_d;
+          if (directional) {
+            gain *= ctx.rho + (1.0 - ctx.rho) * (look_x * Rx + look_y * Ry + look_z * Rz) * inv_d;
+          }
+          const auto g = static_cast<float>(gain);
+          // taps n = 0..T_w−1 at ⌊d⌋ − T_w/2 + 1 + n, table row (1 − frac)·P, linear interpolation
+          const float *t0 = nullptr, *t1 = nullptr;
+          float w1 = 0.0f;
+          ctx.sinc->Rows(d - fd, &t0, &t1, &w1);
+          const int start = static_cast<int>(fd) - half + 1;
+          const int n0 = std::max(0, -start), n1 = std::min(taps, N - start);
+          float* h = out.data() + static_cast<std::size_t>(m) * static_cast<std::size_t>(N);
+          const float g0 = g * (1.0f - w1), g1 = g * w1;
+          for (int n = n0; n < n1; ++n) h[start + n] += g0 * t0[n] + g1 * t1[n];
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void RirOptions::Validate() const {
+  DOASLAM_CHECK_OPTION("RirOptions", fs_hz, std::isfinite(fs_hz) && fs_hz > 0.0);
+  DOASLAM_CHECK_OPTION("RirOptions", num_samples, num_samples >= 0);
+  DOASLAM_CHECK_OPTION("RirOptions", max_order, max_order >= -1);
+  DOASLAM_CHECK_OPTION("RirOptions", min_order, min_order >= 0);
+  DOASLAM_CHECK_OPTION("RirOptions", min_order, max_order < 0 || min_order <= max_order);
+  DOASLAM_CHECK_OPTION("RirOptions", mic_azimuth_rad, std::isfinite(mic_azimuth_rad));
+  DOASLAM_CHECK_OPTION("RirOptions", mic_elevation_rad, std::isfinite(mic_elevation_rad));
+  DOASLAM_CHECK_OPTION("RirOptions", sinc_points_per_sample, sinc_points_per_sample >= 8);
+  DOASLAM_CHECK_OPTION("RirOptions", sinc_taps,
+                       sinc_taps == 0 || (sinc_taps >= 2 && sinc_taps % 2 == 0));
+  DOASLAM_CHECK_OPTION("RirOptions", num_threads, num_threads >= 1);
+}
+
+int SincTaps(double fs_hz) {
+  return 2 * static_cast<int>(std::lround(0.004 * fs_hz));
+}
+
+void AllenBerkleyHighpass(double fs_hz, float* x, int n) {
+  // Allen & Berkley 1979 as in rir_generator: poles 2R₁cos W, −R₁²; zeros at 1 and R₁
+  const double W = 2.0 * std::numbers::pi * 100.0 / fs_hz;
+  const double R1 = std::exp(-W);
+  const double B1 = 2.0 * R1 * std::cos(W), B2 = -R1 * R1, A1 = -(1.0 + R1);
+  double y0 = 0.0, y1 = 0.0, y2 = 0.0;
+  for (int i = 0; i < n; ++i) {
+    y2 = y1;
+    y1 = y0;
+    y0 = B1 * y1 + B2 * y2 + x[i];
+    x[i] = static_cast<float>(y0 + A1 * y1 + R1 * y2);
+  }
+}
+
+RirGenerator::RirGenerator(const ShoeboxRoom& room, const RirOptions& options)
+    : room_(room), options_(options) {
+  room_.Validate();
+  options_.Validate();
+  num_samples_ =
+      options_.num_samples > 0 ? options_.num_samples : DefaultRirSamples(room_, options_.fs_hz);
+  const int taps = options_.sinc_taps > 0 ? options_.sinc_taps : SincTaps(options_.fs_hz);
+  if (taps < 2) {
+    throw ConfigError("RirOptions::fs_hz = " + ::doaslam::detail::ValueToString(options_.fs_hz) +
+                      "; violated: fs_hz >= 250 (the 8 ms windowed sinc needs 2 taps)");
+  }
+  sinc_ = std::make_shared<const detail::WindowedSincTable>(taps, options_.sinc_points_per_sample);
+}
+
+Eigen::MatrixXf RirGenerator::Compute(const Eigen::Vector3d& source_m,
+                                      const Eigen::Matrix3Xd& mics_m) const {
+  if (mics_m.cols() < 1) throw InputError("microphones: at least one receiver is needed");
+  CheckInsideRoom(room_, source_m, "source");
+  for (Eigen::Index m = 0; m < mics_m.cols(); ++m) {
+    CheckInsideRoom(room_, mics_m.col(m), "microphone " + std::to_string(m));
+  }
+  // lengths in samples, x̃ = x/(c·Ts) (acoustics.md §1)
+  const double cTs = room_.c_mps / options_.fs_hz;
+  const Eigen::Vector3d s = source_m / cTs, L = room_.size_m / cTs;
+  LoopContext ctx{.options = &options_,
+                  .num_samples = num_samples_,
+                  .sinc = sinc_.get(),
+                  .mics = mics_m / cTs,
+                  .centre = Eigen::Vector3d::Zero(),
+                  .radius = 0.0,
+                  .look = LookDirection(options_.mic_azimuth_rad, options_.mic_elevation_rad),
+                  .rho = DirectivityRho(options_.mic_type),
+                  .gain_scale = 1.0 / (4.0 * std::numbers::pi * cTs)};
+  ctx.centre = ctx.mics.rowwise().mean();
+  ctx.radius = (ctx.mics.colwise() - ctx.centre).colwise().norm().maxCoeff() + 1.0;
+
+  // n_a = ceil(N / (2 L̃_a)) cells per axis
+  std::array<std::vector<AxisImage>, 3> axes;
+  for (int a = 0; a < 3; ++a) {
+    const int n = static_cast<int>(std::ceil(num_samples_ / (2.0 * L[a])));
+    axes[static_cast<std::size_t>(a)] =
+        AxisImages(s[a], L[a], room_.beta[static_cast<std::size_t>(2 * a)],
+                   room_.beta[static_cast<std::size_t>(2 * a + 1)], n, options_.max_order);
+  }
+
+  const int M = static_cast<int>(mics_m.cols());
+  const int workers = std::min<int>(options_.num_threads, static_cast<int>(axes[0].size()));
+  const std::size_t size = static_cast<std::size_t>(M) * static_cast<std::size_t>(num_samples_);
+  std::vector<std::vector<float>> buffers(static_cast<std::size_t>(workers),
+                                          std::vector<float>(size, 0.0f));
+  std::vector<std::thread> threads;
+  for (int w = 1; w < workers; ++w) {
+    threads.emplace_back(AccumulateImages, std::cref(ctx), std::cref(axes[0]), std::cref(axes[1]),
+                         std::cref(axes[2]), w, workers,
+                         std::ref(buffers[static_cast<std::size_t>(w)]));
+  }
+  AccumulateImages(ctx, axes[0], axes[1], axes[2], 0, workers, buffers[0]);
+  for (auto& t : threads) t.join();
+  for (std::size_t w = 1; w < buffers.size(); ++w) {
+    for (std::size_t i = 0; i < size; ++i) buffers[0][i] += buffers[w][i];
+  }
+
+  Eigen::MatrixXf rir(M, num_samples_);
+  for (int m = 0; m < M; ++m) {
+    float* h = buffers[0].data() + static_cast<std::size_t>(m) * num_samples_;
+    if (options_.highpass) AllenBerkleyHighpass(options_.fs_hz, h, num_samples_);
+    rir.row(m) = Eigen::Map<const Eigen::RowVectorXf>(h, num_samples_);
+  }
+  return rir;
+}
+
+Eigen::MatrixXf ComputeRir(const ShoeboxRoom& room, const Eigen::Vector3d& source_m,
+                           const Eigen::Matrix3Xd& mics_m, const RirOptions& options) {
+  return RirGenerator(room, options).Compute(source_m, mics_m);
+}
+
+}  // namespace doaslam::sim

@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+#include "doaslam/sim/shoebox_room.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "doaslam/error.hpp"
+
+namespace doaslam::sim {
+namespace {
+
+// acoustics.md §10: β = 0.7851 at T60 = 0.3 s and 0.8990 at 0.6 s for a 6×5×3 m room.
+TEST(ShoeboxRoom, SabineInversionMatchesSpecFigures) {
+  const Eigen::Vector3d size(6.0, 5.0, 3.0);
+  EXPECT_NEAR(SabineBetaFromT60(size, 0.3, 343.0)[0], 0.7851, 1e-4);
+  EXPECT_NEAR(SabineBetaFromT60(size, 0.6, 343.0)[5], 0.8990, 1e-4);
+}
+
+// Sabine(SabineBetaFromT60(T)) = T, and Eyring is shorter than Sabine.
+TEST(ShoeboxRoom, SabineRoundTripAndEyringShorter) {
+  ShoeboxRoom room{.size_m = {4.0, 3.5, 2.5}};
+  room.beta = SabineBetaFromT60(room.size_m, 0.4, room.c_mps);
+  EXPECT_NEAR(SabineT60_s(room), 0.4, 1e-12);
+  EXPECT_LT(EyringT60_s(room), SabineT60_s(room));
+  EXPECT_GT(EyringT60_s(room), 0.8 * SabineT60_s(room));
+}
+
+// Habets' default length: Sabine T60 · fs, clamped to 0.128 s.
+TEST(ShoeboxRoom, DefaultRirSamples) {
+  ShoeboxRoom room{.size_m = {6.0, 5.0, 3.0}};
+  room.beta = SabineBetaFromT60(room.size_m, 0.5, room.c_mps);
+  EXPECT_NEAR(DefaultRirSamples(room, 16000.0), 8000, 1);
+  room.beta.fill(0.0);
+  EXPECT_EQ(DefaultRirSamples(room, 16000.0), static_cast<int>(0.128 * 16000.0));
+}
+
+TEST(ShoeboxRoom, ImpossibleT60NamesParameterAndValue) {
+  try {
+    SabineBetaFromT60({6.0, 5.0, 3.0}, 0.05, 343.0);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("t60_s = 0.05"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("absorption"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(SabineBetaFromT60({6.0, 5.0, 3.0}, -1.0, 343.0), InputError);
+  EXPECT_THROW(SabineBetaFromT60({6.0, 5.0, 3.0}, std::numeric_limits<double>::quiet_NaN(), 343.0),
+               InputError);
+}
+
+TEST(ShoeboxRoom, ValidateNamesField) {
+  ShoeboxRoom room;
+  room.beta[3] = 1.0;
+  try {
+    room.Validate();
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("beta[3] (wall y=Ly) = 1"), std::string::npos) << e.what();
+  }
+  room = ShoeboxRoom{};
+  room.size_m.y() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(room.Validate(), ConfigError);
+  room = ShoeboxRoom{.c_mps = 0.0};
+  try {
+    room.Validate();
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("c_mps = 0"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ShoeboxRoom, OutsidePointNamesWhat) {
+  const ShoeboxRoom room;
+  EXPECT_NO_THROW(CheckInsideRoom(room, {1.0, 1.0, 1.0}, "source"));
+  try {
+    CheckInsideRoom(room, {6.5, 1.0, 1.0}, "microphone 2");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("microphone 2 = (6.5, 1, 1)"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(CheckInsideRoom(room, {0.0, 1.0, 1.0}, "source"), InputError);
+}
+
+}  // namespace
+}  // namespace doaslam::sim
