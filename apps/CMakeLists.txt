@@ -1,5 +1,6 @@
 add_executable(doaslam
   src/main.cpp
+  src/doa_command.cpp
   src/eval_command.cpp
   src/info_command.cpp
   src/rir_command.cpp)

@@ -8,3 +8,4 @@ endfunction()
 
 doaslam_add_bench(NAME sim_bench SRCS sim_bench.cpp LINK doaslam::sim)
 target_include_directories(sim_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+doaslam_add_bench(NAME doa_bench SRCS doa_bench.cpp LINK doaslam::core)

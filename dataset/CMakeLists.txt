@@ -11,6 +11,7 @@ doaslam_add_library(NAME dataset
     src/sequence.cpp
     src/sequence_info.cpp
     src/sequence_writer.cpp
+    src/text_file.cpp
     src/text_lines.cpp
     src/trajectory_io.cpp
     src/tum_list.cpp

@@ -6,9 +6,22 @@ doaslam_add_library(NAME core
     src/audio/array_geometry.cpp
     src/audio/real_fft.cpp
     src/audio/resample.cpp
+    src/audio/stft.cpp
+    src/doa/candidate_grid.cpp
+    src/doa/cgmm.cpp
+    src/doa/doa_localizer.cpp
+    src/doa/dprtf_estimator.cpp
+    src/doa/dprtf_localizer.cpp
+    src/doa/gcc_phat.cpp
+    src/doa/make_localizer.cpp
+    src/doa/music.cpp
+    src/doa/peak_picker.cpp
+    src/doa/srp_phat.cpp
     src/fusion/azimuth_projection.cpp
     src/fusion/doa_time_association.cpp
+    src/fusion/method.cpp
     src/fusion/sound_zone.cpp
+    src/fusion/zone_masker.cpp
     src/geometry/pinhole_camera.cpp
   PUBLIC_LINK Eigen3::Eigen ${OpenCV_LIBS}
   PRIVATE_LINK PkgConfig::SAMPLERATE PkgConfig::FFTW3F)

@@ -8,6 +8,7 @@
 namespace doaslam::apps {
 
 void RegisterInfoCommand(CLI::App& app);
+void RegisterDoaCommand(CLI::App& app);
 void RegisterEvalCommand(CLI::App& app);
 void RegisterRirCommand(CLI::App& app);
 

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("doaslam ") + doaslam::kVersion);
   app.require_subcommand(1);
   doaslam::apps::RegisterInfoCommand(app);
+  doaslam::apps::RegisterDoaCommand(app);
   doaslam::apps::RegisterEvalCommand(app);
   doaslam::apps::RegisterRirCommand(app);
 

@@ -3,7 +3,15 @@ doaslam_add_test(MODULE core
     audio/array_geometry_test.cpp
     audio/real_fft_test.cpp
     audio/resample_test.cpp
+    audio/stft_test.cpp
+    doa/baselines_test.cpp
+    doa/cgmm_test.cpp
+    doa/dprtf_estimator_test.cpp
+    doa/dprtf_localizer_test.cpp
+    doa/peak_picker_test.cpp
     fusion/azimuth_projection_test.cpp
     fusion/sound_zone_test.cpp
+    fusion/zone_masker_test.cpp
     geometry/pinhole_camera_test.cpp
+    ../support/alloc_counter.cpp
   LINK doaslam::core)

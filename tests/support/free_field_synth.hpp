@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) doaslam authors
 // Free-field multichannel synthesiser for DOA tests: far-field plane waves with fractional delays
-// (windowed-sinc interpolation), bursty noise sources and white sensor noise at a given SNR.
+// (windowed-sinc interpolation), turn-taking noise sources and white sensor noise at a given SNR.
 #pragma once
 
 #include <cmath>
@@ -22,20 +22,26 @@ struct SynthSource {
   Eigen::VectorXf signal;                        // mono source samples
 };
 
-/// White Gaussian noise gated on for bursts of 0.3-0.7 s separated by gaps of 0.15-0.4 s, starting
+/// Conversation-like white-noise sources: turns of 0.3-0.6 s taken in random order (never the
+/// same source twice in a row), each starting 0.1 s before to 0.2 s after the previous one ends,
 /// after `silent_s`; unit RMS while on.
-inline Eigen::VectorXf BurstyNoise(Eigen::Index num_samples, double fs_hz, double silent_s,
-                                   unsigned seed) {
+inline std::vector<Eigen::VectorXf> TurnTakingNoise(int num_sources, Eigen::Index num_samples,
+                                                    double fs_hz, double silent_s, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<float> gauss;
-  std::uniform_real_distribution<double> on_s(0.3, 0.7), off_s(0.15, 0.4);
-  Eigen::VectorXf s = Eigen::VectorXf::Zero(num_samples);
+  std::uniform_real_distribution<double> turn_s(0.3, 0.6), gap_s(-0.1, 0.2);
+  std::uniform_int_distribution<int> pick(1, std::max(1, num_sources - 1));
+  std::vector<Eigen::VectorXf> s(static_cast<std::size_t>(num_sources),
+                                 Eigen::VectorXf::Zero(num_samples));
   double t = silent_s;
+  int who = 0;
   while (t * fs_hz < static_cast<double>(num_samples)) {
     const auto begin = static_cast<Eigen::Index>(t * fs_hz);
-    const auto end = std::min(num_samples, static_cast<Eigen::Index>((t + on_s(rng)) * fs_hz));
-    for (Eigen::Index i = begin; i < end; ++i) s[i] = gauss(rng);
-    t = static_cast<double>(end) / fs_hz + off_s(rng);
+    const double end_s = t + turn_s(rng);
+    const auto end = std::min(num_samples, static_cast<Eigen::Index>(end_s * fs_hz));
+    for (Eigen::Index i = begin; i < end; ++i) s[static_cast<std::size_t>(who)][i] = gauss(rng);
+    t = end_s + gap_s(rng);
+    who = num_sources > 1 ? (who + pick(rng)) % num_sources : 0;
   }
   return s;
 }
@@ -46,7 +52,8 @@ inline Eigen::VectorXf SteadyNoise(Eigen::Index num_samples, double fs_hz, doubl
   std::mt19937 rng(seed);
   std::normal_distribution<float> gauss;
   Eigen::VectorXf s = Eigen::VectorXf::Zero(num_samples);
-  for (auto i = static_cast<Eigen::Index>(silent_s * fs_hz); i < num_samples; ++i) s[i] = gauss(rng);
+  for (auto i = static_cast<Eigen::Index>(silent_s * fs_hz); i < num_samples; ++i)
+    s[i] = gauss(rng);
   return s;
 }
 
@@ -66,13 +73,15 @@ inline Eigen::MatrixXf SynthesizeFreeField(const ArrayGeometry& array,
       const Eigen::Vector3d u(std::cos(theta), std::sin(theta), 0.0);
       for (int mic = 0; mic < m; ++mic) {
         // sample at fractional time t - delay
-        const double pos = static_cast<double>(t) + array.mic_positions_m.col(mic).dot(u) / c_mps * fs_hz;
+        const double pos =
+            static_cast<double>(t) + array.mic_positions_m.col(mic).dot(u) / c_mps * fs_hz;
         const auto base = static_cast<Eigen::Index>(std::floor(pos));
         double acc = 0.0;
         for (Eigen::Index k = base - kHalf + 1; k <= base + kHalf; ++k) {
           if (k < 0 || k >= n || src.signal[k] == 0.0f) continue;
           const double d = pos - static_cast<double>(k);
-          const double sinc = std::abs(d) < 1e-9 ? 1.0 : std::sin(std::numbers::pi * d) / (std::numbers::pi * d);
+          const double sinc =
+              std::abs(d) < 1e-9 ? 1.0 : std::sin(std::numbers::pi * d) / (std::numbers::pi * d);
           const double hann = 0.5 + 0.5 * std::cos(std::numbers::pi * d / (kHalf + 1));
           acc += src.signal[k] * sinc * hann;
         }

@@ -20,11 +20,16 @@ AzimuthProjector::AzimuthProjector(const PinholeCamera& camera, const Eigen::Iso
   camera_.Validate();
 }
 
-std::optional<double> AzimuthProjector::FarFieldColumn(double azimuth_rad, double elevation_rad) const {
+std::optional<Eigen::Vector2d> AzimuthProjector::FarFieldPixel(double azimuth_rad, double elevation_rad) const {
   // a point at infinity along the ray: only the rotation matters, u = cx + fx d_x / d_z
   const Eigen::Vector3d d_in_cam = cam_from_array_.linear() * DirectionInArray(azimuth_rad, elevation_rad);
   if (d_in_cam.z() < kMinForward) return std::nullopt;
-  return camera_.cx + camera_.fx * d_in_cam.x() / d_in_cam.z();
+  return camera_.Project(d_in_cam);
+}
+
+std::optional<double> AzimuthProjector::FarFieldColumn(double azimuth_rad, double elevation_rad) const {
+  const auto uv = FarFieldPixel(azimuth_rad, elevation_rad);
+  return uv ? std::optional<double>(uv->x()) : std::nullopt;
 }
 
 std::optional<double> AzimuthProjector::ColumnAtDepth(double azimuth_rad, double depth_m,

@@ -25,6 +25,9 @@ class AzimuthProjector {
   /// front of the camera. Undistorted pixel coordinates; may lie outside [0, width).
   std::optional<double> FarFieldColumn(double azimuth_rad, double elevation_rad = 0.0) const;
 
+  /// Pixel (u, v) of the ray's vanishing point, or nullopt as FarFieldColumn.
+  std::optional<Eigen::Vector2d> FarFieldPixel(double azimuth_rad, double elevation_rad = 0.0) const;
+
   /// Column of the ray's point whose camera depth is `depth_m` (the paper uses the camera depth
   /// in place of the unknown source range), or nullopt when no point of the ray in front of the
   /// array has that depth.

@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+// `doaslam doa SEQ | --wav FILE.wav [--geometry GEOMETRY.yaml]`: online DOA over a recording.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <string>
+
+#include "commands.hpp"
+#include "doaslam/audio/audio_signal.hpp"
+#include "doaslam/dataset/audio_io.hpp"
+#include "doaslam/dataset/calibration.hpp"
+#include "doaslam/dataset/sequence.hpp"
+#include "doaslam/doa/make_localizer.hpp"
+#include "doaslam/error.hpp"
+
+namespace doaslam::apps {
+
+namespace {
+
+struct DoaArgs {
+  std::string seq;
+  std::string wav;
+  std::string geometry;
+  std::string method = "dprtf";
+  std::string bins;
+  std::string output = "doa.txt";
+  std::string weights;
+};
+
+// "LO:HI", 0-based inclusive STFT bins.
+void ParseBins(const std::string& text, StftOptions& stft) {
+  const auto colon = text.find(':');
+  try {
+    if (colon == std::string::npos) throw std::invalid_argument("no colon");
+    std::size_t used_lo = 0, used_hi = 0;
+    const std::string lo = text.substr(0, colon), hi = text.substr(colon + 1);
+    stft.first_bin = std::stoi(lo, &used_lo);
+    stft.last_bin = std::stoi(hi, &used_hi);
+    if (used_lo != lo.size() || used_hi != hi.size()) throw std::invalid_argument("trailing");
+  } catch (const std::logic_error&) {
+    throw InputError("--bins '" + text + "': expected LO:HI, 0-based bins such as 1:63");
+  }
+  if (stft.first_bin < 1 || stft.last_bin < stft.first_bin ||
+      stft.last_bin >= stft.frame_length / 2) {
+    throw InputError("--bins " + text + ": need 1 <= LO <= HI <= " +
+                     std::to_string(stft.frame_length / 2 - 1) + " (never DC or Nyquist)");
+  }
+}
+
+// Writes `content` to file.tmp, then renames it over `file`.
+void WriteAtomically(const std::filesystem::path& file, const std::string& content) {
+  auto tmp = file;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out)
+      throw IoError("cannot open '" + tmp.string() + "' for writing (does the folder exist?)");
+    out << content;
+    out.flush();
+    if (!out) throw IoError("cannot write '" + tmp.string() + "' (disk full?)");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw IoError("cannot rename '" + tmp.string() + "' to '" + file.string() + "'");
+  }
+}
+
+struct Recording {
+  AudioSignal audio;
+  ArrayGeometry array;
+  double t_first_sample_s = 0.0;
+  std::string source;
+};
+
+Recording LoadRecording(const DoaArgs& args, double rate_hz) {
+  Recording rec;
+  if (!args.seq.empty()) {
+    const auto seq = dataset::Sequence::Open(args.seq);
+    if (!seq.HasAudio()) throw InputError("sequence '" + args.seq + "' has no audio (audio.wav)");
+    rec.array = seq.GetCalibration().array.value_or(AzureKinectArray());
+    if (!seq.GetCalibration().array) {
+      std::cerr << "doaslam doa: calibration has no array block; using the built-in azure-kinect\n";
+    }
+    rec.audio = seq.LoadAudio(rate_hz);
+    rec.t_first_sample_s = seq.AudioStart()->t_first_sample_s;
+    rec.source = args.seq;
+  } else {
+    rec.array = args.geometry.empty() || args.geometry == "azure-kinect"
+                    ? AzureKinectArray()
+                    : dataset::ReadArrayGeometry(args.geometry);
+    rec.audio = dataset::ReadWav(args.wav);
+    if (rec.audio.NumFrames() == 0) throw InputError("'" + args.wav + "' holds no samples");
+    if (rec.audio.sample_rate_hz != rate_hz) rec.audio = Resample(rec.audio, rate_hz);
+    rec.source = args.wav;
+  }
+  if (rec.array.NumMics() < 2) {
+    throw InputError("geometry '" + rec.array.name + "' has " +
+                     std::to_string(rec.array.NumMics()) + " microphone(s); DOA needs at least 2");
+  }
+  if (rec.audio.NumChannels() != rec.array.NumMics()) {
+    throw InputError("'" + rec.source + "' has " + std::to_string(rec.audio.NumChannels()) +
+                     " channels but the geometry '" + rec.array.name + "' has " +
+                     std::to_string(rec.array.NumMics()) + " microphones");
+  }
+  return rec;
+}
+
+std::string Fmt(const char* format, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), format, value);
+  return buffer;
+}
+
+void RunDoa(const DoaArgs& args) {
+  if (args.seq.empty() == args.wav.empty()) {
+    throw InputError("give either a sequence folder SEQ or --wav FILE.wav");
+  }
+  DoaOptions options;
+  options.method = ParseDoaMethod(args.method);
+  if (!args.bins.empty()) ParseBins(args.bins, options.stft);
+  const Recording rec = LoadRecording(args, options.stft.sample_rate_hz);
+  auto localizer = MakeDoaLocalizer(rec.array, options);
+
+  std::string doa_text, weights_text;
+  const bool want_weights = !args.weights.empty();
+  if (want_weights) {
+    weights_text = "timestamp_s";
+    for (int i = 0; i < localizer->Grid().NumAzimuths(); ++i) {
+      weights_text += "," + Fmt("%g", localizer->Grid().azimuth_rad[i] * 180.0 / std::numbers::pi);
+    }
+    weights_text += "\n";
+  }
+  long long frames = 0, detections = 0;
+  const auto on_frame = [&](const DoaFrame& frame) {
+    const std::string t = Fmt("%.6f", rec.t_first_sample_s + frame.t_s);
+    for (const auto& peak : frame.peaks) {
+      doa_text += t + " " + Fmt("%.1f", peak.azimuth_rad * 180.0 / std::numbers::pi) + " " +
+                  Fmt("%.4f", peak.weight) + "\n";
+    }
+    if (want_weights) {
+      weights_text += t;
+      for (Eigen::Index i = 0; i < frame.weights.size(); ++i)
+        weights_text += "," + Fmt("%.5g", frame.weights[i]);
+      weights_text += "\n";
+    }
+    ++frames;
+    detections += static_cast<long long>(frame.peaks.size());
+  };
+  // stream in 0.1 s blocks, as a live capture would deliver them
+  const Eigen::Index block = 1600;
+  for (Eigen::Index j = 0; j < rec.audio.NumFrames(); j += block) {
+    localizer->Push(rec.audio.samples.middleCols(j, std::min(block, rec.audio.NumFrames() - j)),
+                    on_frame);
+  }
+  WriteAtomically(args.output, doa_text);
+  if (want_weights) WriteAtomically(args.weights, weights_text);
+  std::cout << ToString(options.method) << ": " << frames << " frames, " << detections
+            << " detections over " << Fmt("%.2f", rec.audio.Duration_s()) << " s -> " << args.output
+            << "\n";
+}
+
+}  // namespace
+
+void RegisterDoaCommand(CLI::App& app) {
+  auto args = std::make_shared<DoaArgs>();
+  auto* cmd =
+      app.add_subcommand("doa", "Online multi-source direction of arrival over a recording");
+  cmd->add_option("SEQ", args->seq,
+                  "Sequence folder with audio.wav, audio.txt and calibration.yaml");
+  cmd->add_option("--wav", args->wav, "Multichannel WAV to localise instead of a sequence");
+  cmd->add_option("--geometry", args->geometry,
+                  "YAML file with the array: block (default: built-in azure-kinect)");
+  cmd->add_option("--method", args->method, "dprtf | srp-phat | music | normmusic | gcc-phat")
+      ->capture_default_str();
+  cmd->add_option("--bins", args->bins, "STFT band LO:HI, 0-based inclusive (default 1:63)");
+  cmd->add_option("-o,--output", args->output, "Detections: 'timestamp_s azimuth_deg weight' lines")
+      ->capture_default_str();
+  cmd->add_option("--weights", args->weights, "CSV of the full weight map per frame");
+  cmd->callback([args] { RunDoa(*args); });
+}
+
+}  // namespace doaslam::apps

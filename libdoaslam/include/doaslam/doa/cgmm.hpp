@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+// Complex Gaussian mixture over candidate azimuths with fixed components, weights updated online
+// (X. Li et al., IEEE JSTSP 2019; multiple-speaker CGMM with sparsity, TASLP 2017).
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "doaslam/doa/dprtf_estimator.hpp"
+
+namespace doaslam {
+
+/// Online weight update rule (doa.md section 4.4).
+enum class CgmmUpdate { kExponentiatedGradient, kRecursiveEm };
+std::string ToString(CgmmUpdate update);              // "eg", "recursive-em"
+CgmmUpdate ParseCgmmUpdate(const std::string& name);  // throws InputError for an unknown name
+
+/// Constants of doa.md sections 4.3 and 4.4 (reference code).
+struct CgmmOptions {
+  double variance = 0.1;  // sigma^2 of every complex Gaussian component
+  CgmmUpdate update = CgmmUpdate::kExponentiatedGradient;  // weight update rule
+  double step_size = 0.07;                                 // eta of the EG update
+  double entropy_weight = 0.1;  // gamma, weight of the entropy (sparsity) term
+  double max_gain = 100.0;      // cap of the EG multiplicative factor
+  double smoothing = 0.02;      // s, circular neighbour smoothing after each EG update
+  double em_step = 0.1;         // rho of the recursive-EM update
+  double decay = 0.935;         // w <- decay w + (1 - decay) / I in frames without data
+
+  /// Throws ConfigError naming the field that breaks a constraint.
+  void Validate() const;
+};
+
+/// Mixture weights over I candidates. Component means are the templates mu_{slot,i}
+/// (slot = bin * K + pair), given as real and imaginary parts, I x (F*K).
+class Cgmm {
+ public:
+  Cgmm(Eigen::MatrixXf template_re, Eigen::MatrixXf template_im, const CgmmOptions& options);
+
+  /// One online update with the frame's valid features (N >= 1), Eq. of section 4.4.
+  void Update(const DprtfFeatures& features);
+  /// A frame without usable data: w <- decay w + (1 - decay) / I.
+  void Decay();
+
+  const Eigen::VectorXd& Weights() const { return weights_; }
+  int NumComponents() const { return static_cast<int>(weights_.size()); }
+
+ private:
+  // accumulates sum_n p(c_n|i) / sum_j w_j p(c_n|j) (EG) or sum_n post_{n,i} (EM) into acc_
+  void AccumulateResponsibilities(const DprtfFeatures& features);
+
+  CgmmOptions options_;
+  Eigen::MatrixXf template_re_, template_im_;
+  Eigen::VectorXd weights_;
+  Eigen::ArrayXf lik_;    // I, p(c_n|i) up to the common factor 1/(pi sigma^2)
+  Eigen::ArrayXf w_f_;    // I, weights in float for the inner loop
+  Eigen::ArrayXf acc_f_;  // I, per-frame sum in float
+  Eigen::ArrayXd acc_;    // I
+  Eigen::ArrayXd work_;   // I
+};
+
+}  // namespace doaslam

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "doaslam/doa/candidate_grid.hpp"
+
+namespace doaslam {
+
+/// One detected source: a peak of the weight map.
+struct DoaPeak {
+  double azimuth_rad = 0.0;  // array frame, counter-clockwise from +x, (-pi, pi]
+  double weight = 0.0;       // map value at the peak
+  bool operator==(const DoaPeak&) const = default;
+};
+
+/// Peak picking and source counting (doa.md section 5).
+struct PeakOptions {
+  double min_weight = 0.04;  // a peak must exceed this weight (uniform map = 1/I)
+  int max_peaks = 5;         // at most this many peaks; more raise the threshold
+
+  /// Throws ConfigError naming the field that breaks a constraint.
+  void Validate() const;
+};
+
+/// Circular strict local maxima of `weights` above max(min_weight, value of the (max_peaks+1)-th
+/// largest local maximum), strongest first, written to `peaks` (cleared; no allocation once its
+/// capacity is max_peaks + 1). `weights` has one entry per grid azimuth.
+void PickPeaks(const Eigen::VectorXf& weights, const CandidateGrid& grid,
+               const PeakOptions& options, std::vector<DoaPeak>& peaks);
+
+}  // namespace doaslam

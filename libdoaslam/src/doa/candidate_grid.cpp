@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+#include "doaslam/doa/candidate_grid.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "doaslam/error.hpp"
+
+namespace doaslam {
+
+void CandidateGridOptions::Validate() const {
+  const char* owner = "CandidateGridOptions";
+  DOASLAM_CHECK_OPTION(owner, num_azimuths, num_azimuths >= 3);
+  DOASLAM_CHECK_OPTION(owner, speed_of_sound_mps,
+                       std::isfinite(speed_of_sound_mps) && speed_of_sound_mps > 0);
+}
+
+double WrapAngle_rad(double angle_rad) {
+  const double two_pi = 2.0 * std::numbers::pi;
+  double a = std::fmod(angle_rad, two_pi);
+  if (a <= -std::numbers::pi) a += two_pi;
+  if (a > std::numbers::pi) a -= two_pi;
+  return a;
+}
+
+int CandidateGrid::NearestIndex(double azimuth_rad_in) const {
+  int best = 0;
+  double best_error = 10.0;
+  for (int i = 0; i < NumAzimuths(); ++i) {
+    const double error = std::abs(WrapAngle_rad(azimuth_rad[i] - azimuth_rad_in));
+    if (error < best_error) {
+      best_error = error;
+      best = i;
+    }
+  }
+  return best;
+}
+
+CandidateGrid MakeCandidateGrid(const ArrayGeometry& array, const CandidateGridOptions& options) {
+  options.Validate();
+  array.Validate();
+  const int num = options.num_azimuths;
+  CandidateGrid grid{.azimuth_rad = Eigen::VectorXd(num),
+                     .arrival_s = Eigen::MatrixXd(array.NumMics(), num)};
+  const double step_rad = 2.0 * std::numbers::pi / num;
+  for (int i = 0; i < num; ++i) {
+    // theta_i = -175 deg + 5 deg * i for I = 72
+    const double theta = -std::numbers::pi + (i + 1) * step_rad;
+    grid.azimuth_rad[i] = theta;
+    const Eigen::Vector3d u(std::cos(theta), std::sin(theta), 0.0);
+    grid.arrival_s.col(i) = -(array.mic_positions_m.transpose() * u) / options.speed_of_sound_mps;
+  }
+  return grid;
+}
+
+}  // namespace doaslam

@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+#include "doaslam/doa/cgmm.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "doaslam/error.hpp"
+
+namespace doaslam {
+
+std::string ToString(CgmmUpdate update) {
+  return update == CgmmUpdate::kExponentiatedGradient ? "eg" : "recursive-em";
+}
+
+CgmmUpdate ParseCgmmUpdate(const std::string& name) {
+  if (name == "eg") return CgmmUpdate::kExponentiatedGradient;
+  if (name == "recursive-em") return CgmmUpdate::kRecursiveEm;
+  throw InputError("unknown CGMM update '" + name + "' (known: eg, recursive-em)");
+}
+
+void CgmmOptions::Validate() const {
+  const char* owner = "CgmmOptions";
+  DOASLAM_CHECK_OPTION(owner, variance, std::isfinite(variance) && variance > 0);
+  DOASLAM_CHECK_OPTION(owner, step_size, std::isfinite(step_size) && step_size > 0);
+  DOASLAM_CHECK_OPTION(owner, entropy_weight, std::isfinite(entropy_weight) && entropy_weight >= 0);
+  DOASLAM_CHECK_OPTION(owner, max_gain, max_gain > 1);
+  DOASLAM_CHECK_OPTION(owner, smoothing, smoothing >= 0 && smoothing < 0.5);
+  DOASLAM_CHECK_OPTION(owner, em_step, em_step > 0 && em_step <= 1);
+  DOASLAM_CHECK_OPTION(owner, decay, decay >= 0 && decay <= 1);
+}
+
+Cgmm::Cgmm(Eigen::MatrixXf template_re, Eigen::MatrixXf template_im, const CgmmOptions& options)
+    : options_((options.Validate(), options)),
+      template_re_(std::move(template_re)),
+      template_im_(std::move(template_im)) {
+  DOASLAM_ASSERT(template_re_.rows() == template_im_.rows() &&
+                     template_re_.cols() == template_im_.cols() && template_re_.rows() >= 1,
+                 "templates are I x slots");
+  const auto num = template_re_.rows();
+  weights_ = Eigen::VectorXd::Constant(num, 1.0 / static_cast<double>(num));
+  lik_.resize(num);
+  w_f_.resize(num);
+  acc_.resize(num);
+  acc_f_.resize(num);
+  work_.resize(num);
+}
+
+void Cgmm::AccumulateResponsibilities(const DprtfFeatures& features) {
+  const float inv_var = static_cast<float>(1.0 / options_.variance);
+  w_f_ = weights_.array().cast<float>();
+  acc_f_.setZero();
+  for (int n = 0; n < features.Size(); ++n) {
+    // fold |c| > 0.5 to modulus 1 - |c| so the louder channel is the reference (section 2.5);
+    // the free-field templates have modulus 0.5 and are unchanged by the fold
+    std::complex<float> c = features.value[static_cast<std::size_t>(n)];
+    const float mag = std::sqrt(std::norm(c));
+    if (mag > 0.5f) c *= (1.0f - mag) / mag;
+    const int slot = features.slot[static_cast<std::size_t>(n)];
+    // log p(c|i) = -log(pi sigma^2) - |c - mu_i|^2 / sigma^2 (section 4.3); the constant cancels
+    lik_ = (-inv_var * ((template_re_.col(slot).array() - c.real()).square() +
+                        (template_im_.col(slot).array() - c.imag()).square()))
+               .exp();
+    const float mixture = (w_f_ * lik_).sum();
+    if (!(mixture > 0.0f)) continue;
+    acc_f_ += lik_ / mixture;
+  }
+  // EG needs sum_n p(c_n|i) / mixture_n, EM the posteriors w_i p(c_n|i) / mixture_n
+  acc_ = acc_f_.cast<double>();
+  if (options_.update == CgmmUpdate::kRecursiveEm) acc_ *= weights_.array();
+}
+
+void Cgmm::Update(const DprtfFeatures& features) {
+  DOASLAM_ASSERT(features.Size() >= 1, "an update needs at least one feature");
+  AccumulateResponsibilities(features);
+  const double inv_n = 1.0 / features.Size();
+  if (options_.update == CgmmUpdate::kRecursiveEm) {
+    // Cappe-Moulines recursive EM on the weights: w <- (1 - rho) w + rho mean posterior
+    weights_ = (1.0 - options_.em_step) * weights_.array() + options_.em_step * inv_n * acc_;
+  } else {
+    // exponentiated gradient on -loglik + gamma H(w) (section 4.4)
+    work_ = -inv_n * acc_ - options_.entropy_weight * (1.0 + weights_.array().max(1e-300).log());
+    weights_.array() *= (-options_.step_size * work_).exp().min(options_.max_gain);
+  }
+  weights_ /= weights_.sum();
+  if (options_.update == CgmmUpdate::kExponentiatedGradient && options_.smoothing > 0) {
+    // circular neighbour smoothing, s = 0.02
+    const auto num = weights_.size();
+    const double s = options_.smoothing;
+    for (Eigen::Index i = 0; i < num; ++i) {
+      work_[i] = (weights_[i] + s * (weights_[(i + num - 1) % num] + weights_[(i + 1) % num])) /
+                 (1.0 + 2.0 * s);
+    }
+    weights_ = work_.matrix();
+  }
+}
+
+void Cgmm::Decay() {
+  const double uniform = 1.0 / static_cast<double>(weights_.size());
+  weights_ = options_.decay * weights_.array() + (1.0 - options_.decay) * uniform;
+}
+
+}  // namespace doaslam

@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+#include "doaslam/doa/dprtf_estimator.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "doaslam/error.hpp"
+
+namespace doaslam {
+
+namespace {
+
+// Left-looking complex Cholesky of the lower triangle of A in place (A = L L^H); false if A is not
+// numerically positive definite. Avoids Eigen::LLT's L1-norm pass (n^2 hypotf per solve).
+bool CholeskyLowerInPlace(Eigen::MatrixXcf& A) {
+  const Eigen::Index n = A.rows();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (j > 0) {
+      A.col(j).tail(n - j).noalias() -= A.bottomLeftCorner(n - j, j) * A.row(j).head(j).adjoint();
+    }
+    const float d = A(j, j).real();
+    if (!(d > 0.0f) || !std::isfinite(d)) return false;
+    const float root = std::sqrt(d);
+    A(j, j) = root;
+    A.col(j).tail(n - j - 1) /= root;
+  }
+  return true;
+}
+
+}  // namespace
+
+void DprtfOptions::Validate() const {
+  const char* owner = "DprtfOptions";
+  DOASLAM_CHECK_OPTION(owner, ctf_length, ctf_length >= 1);
+  DOASLAM_CHECK_OPTION(owner, beta, beta >= 0 && beta < 1);
+  DOASLAM_CHECK_OPTION(owner, warmup_frames, warmup_frames >= 1);
+  DOASLAM_CHECK_OPTION(owner, lambda, lambda > 0 && lambda <= 1);
+  DOASLAM_CHECK_OPTION(owner, min_window_frames, min_window_frames >= 1);
+  DOASLAM_CHECK_OPTION(owner, speech_threshold, speech_threshold >= noise_threshold);
+  DOASLAM_CHECK_OPTION(owner, noise_threshold, noise_threshold >= 1);
+  DOASLAM_CHECK_OPTION(owner, min_speech_fraction,
+                       min_speech_fraction >= 0 && min_speech_fraction <= 1);
+  DOASLAM_CHECK_OPTION(owner, diagonal_loading, diagonal_loading > 0 && diagonal_loading < 1);
+  DOASLAM_CHECK_OPTION(owner, initial_r, initial_r > 0 && std::isfinite(initial_r));
+  DOASLAM_CHECK_OPTION(owner, consistency_threshold,
+                       consistency_threshold >= 0 && consistency_threshold < 1);
+}
+
+DprtfEstimator::DprtfEstimator(int num_mics, int num_bins, const DprtfOptions& options)
+    : options_((options.Validate(), options)), num_mics_(num_mics), num_bins_(num_bins) {
+  if (num_mics < 2) {
+    throw InputError("DprtfEstimator: " + std::to_string(num_mics) +
+                     " microphone(s); at least 2 are needed");
+  }
+  if (num_bins < 1) throw InputError("DprtfEstimator: no frequency bins");
+  const int q = options_.ctf_length;
+  n_ = num_mics * q;
+  bins_.resize(static_cast<std::size_t>(num_bins));
+  for (auto& bin : bins_) {
+    bin.his = Eigen::MatrixXcf::Zero(num_mics, q);
+    bin.phi = Eigen::MatrixXcf::Zero(num_mics, q);
+    bin.noise = Eigen::MatrixXcf::Zero(num_mics, q);
+    bin.R = static_cast<float>(options_.initial_r) * Eigen::MatrixXcf::Identity(n_, n_);
+    bin.D = Eigen::MatrixXcf::Zero(num_mics, num_mics);
+    bin.min_ring = Eigen::VectorXf::Zero(options_.min_window_frames);
+  }
+  speech_.assign(static_cast<std::size_t>(num_bins), 0);
+  phi_clean_.resize(num_mics, q);
+  S_.resize(q, q);
+  A_.resize(n_, n_);
+  L22_inv_.resize(num_mics, num_mics);
+}
+
+int DprtfEstimator::UnknownIndex(int m, int q) const {
+  return (options_.ctf_length - 1 - q) * num_mics_ + m;
+}
+
+void DprtfEstimator::UpdateStatistics(const Eigen::MatrixXcf& spectrum) {
+  const int q_len = options_.ctf_length;
+  const auto beta = static_cast<float>(options_.beta);
+  for (int b = 0; b < num_bins_; ++b) {
+    BinState& bin = bins_[static_cast<std::size_t>(b)];
+    // shift the STFT history and smooth the lagged cross-PSDs against channel 0, Eq. (1)
+    for (int q = q_len - 1; q > 0; --q) bin.his.col(q) = bin.his.col(q - 1);
+    bin.his.col(0) = spectrum.col(b);
+    const std::complex<float> ref = std::conj(spectrum(0, b));
+    bin.phi = beta * bin.phi + ((1.0f - beta) * ref) * bin.his;
+    // smoothed power over all channels (section 3, step 1)
+    bin.pow = beta * bin.pow + (1.0f - beta) * spectrum.col(b).squaredNorm();
+  }
+}
+
+void DprtfEstimator::ClassifyBins() {
+  const auto warmup = static_cast<long long>(options_.warmup_frames);
+  num_speech_ = 0;
+  for (int b = 0; b < num_bins_; ++b) {
+    BinState& bin = bins_[static_cast<std::size_t>(b)];
+    // the minimum buffer starts full of the first usable power (section 3, step 2)
+    if (frame_ == warmup) bin.min_ring.setConstant(bin.pow);
+    bin.min_ring[ring_pos_] = bin.pow;
+    const float mn = bin.min_ring.minCoeff();
+    if (bin.pow <= static_cast<float>(options_.noise_threshold) * mn) bin.noise = bin.phi;
+    const bool speech = bin.pow > static_cast<float>(options_.speech_threshold) * mn;
+    speech_[static_cast<std::size_t>(b)] = speech ? 1 : 0;
+    num_speech_ += speech ? 1 : 0;
+  }
+  ring_pos_ = (ring_pos_ + 1) % options_.min_window_frames;
+}
+
+bool DprtfEstimator::SolveBin(BinState& bin) {
+  const int m_num = num_mics_;
+  const int q_len = options_.ctf_length;
+  // Sigma = sum over pairs of x_ij^* x_ij^T from the noise-subtracted phi (section 2.4):
+  // Sigma[(a,i),(b,j)] = delta_ab S(i,j) - conj(phi_b(i)) phi_a(j), S = phi^H phi. Unknowns are
+  // stored lag-major with lag 0 last, so each (column, lag) touches M contiguous rows.
+  phi_clean_ = bin.phi - bin.noise;
+  S_.noalias() = phi_clean_.adjoint() * phi_clean_;
+  bin.R *= static_cast<float>(options_.lambda);
+  for (int b = 0; b < m_num; ++b) {
+    for (int j = 0; j < q_len; ++j) {
+      auto col = bin.R.col(UnknownIndex(b, j));
+      for (int i = 0; i < q_len; ++i) {
+        const int row = UnknownIndex(0, i);
+        col.segment(row, m_num) -= std::conj(phi_clean_(b, i)) * phi_clean_.col(j);
+        col[row + b] += S_(i, j);
+      }
+    }
+  }
+  // A = R + eps tr(R) / n I = L L^H; the trailing factor gives D = L22^{-H} L22^{-1} (Eq. 3)
+  const float loading = static_cast<float>(options_.diagonal_loading) *
+                        bin.R.diagonal().real().sum() / static_cast<float>(n_);
+  A_.triangularView<Eigen::Lower>() = bin.R;
+  A_.diagonal().array() += loading;
+  if (!CholeskyLowerInPlace(A_)) return false;
+  const auto L22 = A_.bottomRightCorner(m_num, m_num).triangularView<Eigen::Lower>();
+  L22_inv_.setIdentity();
+  L22.solveInPlace(L22_inv_);
+  bin.D.noalias() = L22_inv_.adjoint() * L22_inv_;
+  return bin.D.allFinite();
+}
+
+void DprtfEstimator::ExtractFeatures(int b, const Eigen::MatrixXcf& D,
+                                     DprtfFeatures& features) const {
+  const auto threshold = static_cast<float>(options_.consistency_threshold);
+  int pair = 0;
+  for (int i = 0; i < num_mics_; ++i) {
+    for (int j = i + 1; j < num_mics_; ++j, ++pair) {
+      // two estimates of the DP-RTF of j w.r.t. i and their cosine similarity (section 2.5)
+      const std::complex<float> A = D(j, i) / D(i, i);
+      const std::complex<float> B = D(j, j) / D(i, j);
+      // moduli via sqrt(norm): std::abs (hypotf) is far slower and overflow is impossible here
+      const float sim = std::sqrt(std::norm(1.0f + A * std::conj(B)) /
+                                  ((1.0f + std::norm(A)) * (1.0f + std::norm(B))));
+      if (!(sim > threshold)) continue;
+      const std::complex<float> d = 0.5f * (A + B);
+      features.value.push_back(d / (1.0f + std::sqrt(std::norm(d))));
+      features.slot.push_back(b * NumPairs() + pair);
+    }
+  }
+}
+
+int DprtfEstimator::Update(const Eigen::MatrixXcf& spectrum, DprtfFeatures& features) {
+  DOASLAM_ASSERT(spectrum.rows() == num_mics_ && spectrum.cols() == num_bins_, "spectrum is M x F");
+  features.Clear();
+  UpdateStatistics(spectrum);
+  // warm-up: no classification before L_s frames of smoothing (section 10)
+  if (frame_ < options_.warmup_frames) {
+    ++frame_;
+    num_speech_ = 0;
+    return 0;
+  }
+  ClassifyBins();
+  ++frame_;
+  if (num_speech_ < options_.min_speech_fraction * num_bins_ || num_speech_ == 0) return 0;
+  for (int b = 0; b < num_bins_; ++b) {
+    if (!speech_[static_cast<std::size_t>(b)]) continue;
+    BinState& bin = bins_[static_cast<std::size_t>(b)];
+    if (!SolveBin(bin)) {
+      // a failed factorisation restarts the bin from the prior (section 2.4)
+      bin.R = static_cast<float>(options_.initial_r) * Eigen::MatrixXcf::Identity(n_, n_);
+      continue;
+    }
+    ExtractFeatures(b, bin.D, features);
+  }
+  return features.Size();
+}
+
+}  // namespace doaslam

@@ -1,0 +1,163 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+// `doaslam doa` as a user runs it: outputs of a synthetic recording, methods, and bad input.
+#include <sys/wait.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "doaslam/dataset/audio_io.hpp"
+#include "support/free_field_synth.hpp"
+#include "support/synthetic_sequence.hpp"
+#include "support/temp_dir.hpp"
+
+namespace {
+
+struct CliRun {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+CliRun Doaslam(const std::string& args) {
+  const std::string command = std::string(DOASLAM_BINARY) + " " + args + " 2>&1";
+  CliRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buffer;
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+bool Contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+std::vector<std::string> Lines(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// A 3 s recording of one talker at 60 deg (after 0.5 s of noise) at sample_rate_hz.
+std::filesystem::path WriteTalker(const doaslam::testing::TempDir& tmp, const std::string& name,
+                                  double sample_rate_hz, int channels = 7) {
+  const auto n = static_cast<Eigen::Index>(3.0 * sample_rate_hz);
+  const auto s = doaslam::test::TurnTakingNoise(1, n, sample_rate_hz, 0.5, 2)[0];
+  const double az = doaslam::test::Deg(60.0);
+  doaslam::AudioSignal audio{.sample_rate_hz = sample_rate_hz};
+  audio.samples = 0.1f * doaslam::test::SynthesizeFreeField(doaslam::AzureKinectArray(),
+                                                            {{[az](double) { return az; }, s}},
+                                                            sample_rate_hz, 20.0, 3)
+                             .topRows(channels);
+  const auto file = tmp.Path() / name;
+  doaslam::dataset::WriteWav(file, audio);
+  return file;
+}
+
+// Fraction of doa.txt lines within 5 deg of 60 deg; every line has three numbers.
+double FractionNear60(const std::filesystem::path& file, std::size_t* count) {
+  const auto lines = Lines(file);
+  *count = lines.size();
+  int near = 0;
+  for (const auto& line : lines) {
+    std::istringstream in(line);
+    double t_s = 0, az_deg = 0, weight = 0;
+    std::string rest;
+    EXPECT_TRUE(in >> t_s >> az_deg >> weight) << line;
+    EXPECT_FALSE(in >> rest) << line;
+    EXPECT_GT(weight, 0.0);
+    near += std::abs(az_deg - 60.0) <= 5.0 ? 1 : 0;
+  }
+  return lines.empty() ? 0.0 : static_cast<double>(near) / static_cast<double>(lines.size());
+}
+
+TEST(DoaCli, WavAt16kAnd48kFindsTheTalker) {
+  doaslam::testing::TempDir tmp;
+  for (double rate : {16000.0, 48000.0}) {
+    const auto wav = WriteTalker(tmp, "talker.wav", rate);
+    const auto out = tmp.Path() / "doa.txt";
+    const auto weights = tmp.Path() / "weights.csv";
+    const CliRun run = Doaslam("doa --wav " + wav.string() + " -o " + out.string() + " --weights " +
+                               weights.string());
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    EXPECT_TRUE(Contains(run.output, "dprtf: 374 frames")) << run.output;
+    std::size_t count = 0;
+    EXPECT_GE(FractionNear60(out, &count), 0.95) << "rate " << rate;
+    EXPECT_GT(count, 150u);
+    const auto rows = Lines(weights);
+    ASSERT_EQ(rows.size(), 375u);  // header + (48000 - 256) / 128 + 1 frames
+    EXPECT_EQ(std::count(rows[0].begin(), rows[0].end(), ','), 72);
+    EXPECT_EQ(rows[0].substr(0, 16), "timestamp_s,-175");
+    EXPECT_EQ(rows[1].substr(0, 9), "0.008000,");  // centre of the first 256-sample frame
+    EXPECT_FALSE(std::filesystem::exists(out.string() + ".tmp"));
+  }
+}
+
+TEST(DoaCli, BaselineMethodsAndBand) {
+  doaslam::testing::TempDir tmp;
+  const auto wav = WriteTalker(tmp, "talker.wav", 16000.0);
+  for (const std::string method : {"srp-phat", "gcc-phat", "music", "normmusic"}) {
+    const auto out = tmp.Path() / (method + ".txt");
+    const CliRun run = Doaslam("doa --wav " + wav.string() + " --method " + method +
+                               " --bins 4:40 -o " + out.string());
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    std::size_t count = 0;
+    EXPECT_GE(FractionNear60(out, &count), 0.6) << method;
+  }
+}
+
+TEST(DoaCli, SequenceUsesAudioStartAndCalibration) {
+  doaslam::testing::TempDir tmp;
+  doaslam::testing::WriteSynthetic(doaslam::testing::MakeSyntheticSequence(30, 2),
+                                   tmp.Path() / "seq");
+  const auto weights = tmp.Path() / "w.csv";
+  const CliRun run = Doaslam("doa " + (tmp.Path() / "seq").string() + " -o " +
+                             (tmp.Path() / "doa.txt").string() + " --weights " + weights.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto rows = Lines(weights);
+  ASSERT_GE(rows.size(), 2u);
+  EXPECT_EQ(rows[1].substr(0, 11), "999.995500,");  // audio start 999.9875 s + 8 ms
+}
+
+TEST(DoaCli, BadInputExitsWith2AndSaysWhy) {
+  doaslam::testing::TempDir tmp;
+  const auto four = WriteTalker(tmp, "four.wav", 16000.0, 4);
+  CliRun run = Doaslam("doa --wav " + four.string() + " -o " + (tmp.Path() / "o.txt").string());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(
+      Contains(run.output, "has 4 channels but the geometry 'azure-kinect' has 7 microphones"))
+      << run.output;
+
+  const auto mono =
+      tmp.Write("mono.yaml", "array:\n  name: mono\n  mic_positions_m:\n    - [0, 0, 0]\n");
+  run = Doaslam("doa --wav " + four.string() + " --geometry " + mono.string());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(Contains(run.output, "at least 2")) << run.output;
+
+  const auto empty = tmp.Write("empty.wav", "");
+  run = Doaslam("doa --wav " + empty.string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_TRUE(Contains(run.output, "empty.wav")) << run.output;
+
+  run = Doaslam("doa --wav " + four.string() + " --bins 0:63");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(Contains(run.output, "--bins 0:63")) << run.output;
+  run = Doaslam("doa --wav " + four.string() + " --method beamformer");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(Contains(run.output, "unknown DOA method 'beamformer'")) << run.output;
+  run = Doaslam("doa");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(Contains(run.output, "either a sequence folder SEQ or --wav")) << run.output;
+}
+
+}  // namespace

@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+#include "doaslam/doa/cgmm.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "doaslam/error.hpp"
+
+namespace doaslam {
+namespace {
+
+// 12 candidates, 30 feature slots with template phases 2 pi (i+1)(s+1) / 37 (modulus 0.5).
+struct Templates {
+  Eigen::MatrixXf re = Eigen::MatrixXf(12, 30), im = Eigen::MatrixXf(12, 30);
+  Templates() {
+    for (int i = 0; i < 12; ++i) {
+      for (int s = 0; s < 30; ++s) {
+        const double phase = 2.0 * 3.14159265358979 * (i + 1) * (s + 1) / 37.0;
+        re(i, s) = static_cast<float>(0.5 * std::cos(phase));
+        im(i, s) = static_cast<float>(0.5 * std::sin(phase));
+      }
+    }
+  }
+  // features equal to the templates of candidate i on every slot
+  DprtfFeatures Of(int i) const {
+    DprtfFeatures f;
+    for (int s = 0; s < 30; ++s) {
+      f.value.emplace_back(re(i, s), im(i, s));
+      f.slot.push_back(s);
+    }
+    return f;
+  }
+};
+
+class CgmmUpdateTest : public ::testing::TestWithParam<CgmmUpdate> {};
+
+// Repeated observations of one candidate concentrate the weights there; Decay() relaxes them
+// towards uniform; the weights always sum to one.
+TEST_P(CgmmUpdateTest, ConcentratesOnObservedCandidateAndDecays) {
+  const Templates t;
+  Cgmm cgmm(t.re, t.im, {.update = GetParam()});
+  EXPECT_NEAR(cgmm.Weights()[3], 1.0 / 12.0, 1e-12);
+  const DprtfFeatures f = t.Of(7);
+  for (int k = 0; k < 60; ++k) cgmm.Update(f);
+  Eigen::Index best = 0;
+  cgmm.Weights().maxCoeff(&best);
+  EXPECT_EQ(best, 7);
+  EXPECT_GT(cgmm.Weights()[7], 0.5);
+  EXPECT_NEAR(cgmm.Weights().sum(), 1.0, 1e-9);
+  for (int k = 0; k < 200; ++k) cgmm.Decay();
+  EXPECT_NEAR(cgmm.Weights().maxCoeff(), 1.0 / 12.0, 1e-4);
+  EXPECT_NEAR(cgmm.Weights().sum(), 1.0, 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothRules, CgmmUpdateTest,
+                         ::testing::Values(CgmmUpdate::kExponentiatedGradient,
+                                           CgmmUpdate::kRecursiveEm));
+
+// A feature with |c| > 0.5 is folded to 1 - |c| with the same phase (doa.md section 2.5), so
+// c = 0.8 e^{j phi} scores like 0.2 e^{j phi}.
+TEST(Cgmm, FoldsFeaturesAboveOneHalf) {
+  const Templates t;
+  Cgmm loud(t.re, t.im, {}), quiet(t.re, t.im, {});
+  DprtfFeatures a = t.Of(4), b = t.Of(4);
+  for (std::size_t n = 0; n < a.value.size(); ++n) {
+    a.value[n] *= 1.6f;  // modulus 0.8
+    b.value[n] *= 0.4f;  // modulus 0.2
+  }
+  loud.Update(a);
+  quiet.Update(b);
+  EXPECT_TRUE(loud.Weights().isApprox(quiet.Weights(), 1e-5));
+}
+
+TEST(Cgmm, ParseAndBadOptions) {
+  EXPECT_EQ(ParseCgmmUpdate(ToString(CgmmUpdate::kRecursiveEm)), CgmmUpdate::kRecursiveEm);
+  EXPECT_EQ(ParseCgmmUpdate("eg"), CgmmUpdate::kExponentiatedGradient);
+  EXPECT_THROW(ParseCgmmUpdate("vem"), InputError);
+  try {
+    CgmmOptions{.variance = -0.1}.Validate();
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("CgmmOptions::variance = -0.1; violated: "),
+              std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace doaslam

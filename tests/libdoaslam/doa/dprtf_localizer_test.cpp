@@ -1,0 +1,182 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+// Closed-loop tests of the DP-RTF + CGMM localiser on free-field synthetic mixtures (doa.md
+// section 10). Reverberant rooms (T60 0.3 / 0.6 s) wait for the sim/ acoustics simulator.
+#include "doaslam/doa/dprtf_localizer.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "doaslam/error.hpp"
+#include "support/alloc_counter.hpp"
+#include "support/doa_scoring.hpp"
+#include "support/free_field_synth.hpp"
+
+namespace doaslam {
+namespace {
+
+using test::Deg;
+
+constexpr double kFs = 16000.0;
+// sources start after 0.5 s of sensor noise; scoring starts 0.5 s later
+constexpr double kSilent_s = 0.5;
+constexpr double kScoreFrom_s = 1.0;
+
+struct Mixture {
+  Eigen::MatrixXf x;
+  std::vector<test::ScoredSource> truth;
+};
+
+// Conversation-like sources (turns with short overlaps) at fixed azimuths.
+Mixture StaticMixture(const std::vector<double>& azimuths_deg, double duration_s, double snr_db) {
+  const auto n = static_cast<Eigen::Index>(duration_s * kFs);
+  const auto signals =
+      test::TurnTakingNoise(static_cast<int>(azimuths_deg.size()), n, kFs, kSilent_s, 11);
+  std::vector<test::SynthSource> sources;
+  Mixture mix;
+  for (std::size_t k = 0; k < signals.size(); ++k) {
+    const double az = Deg(azimuths_deg[k]);
+    sources.push_back({[az](double) { return az; }, signals[k]});
+    mix.truth.push_back({[az](double) { return az; }, test::ActiveFromSignal(signals[k], kFs)});
+  }
+  mix.x = test::SynthesizeFreeField(AzureKinectArray(), sources, kFs, snr_db, 99);
+  return mix;
+}
+
+std::vector<DoaFrame> Localize(const Eigen::MatrixXf& x, const CgmmOptions& cgmm = {}) {
+  DprtfLocalizer localizer(AzureKinectArray(), {}, {}, {}, {}, cgmm);
+  return localizer.Process(x);
+}
+
+// Gate 10 deg (two grid steps) for detection; errors are measured to the nearest peak.
+TEST(DprtfLocalizer, SingleSourceOnGrid) {
+  const Mixture mix = StaticMixture({30.0}, 4.0, 20.0);
+  const auto score = test::ScoreDoa(Localize(mix.x), mix.truth, kScoreFrom_s, 10.0);
+  EXPECT_GE(score.DetectionRate(), 0.95);
+  EXPECT_LE(score.MeanError_deg(), 1.0);
+  EXPECT_LE(score.FalsePerFrame(), 0.05);
+}
+
+// An off-grid source (midway between candidates) is reported at a neighbouring candidate.
+TEST(DprtfLocalizer, SingleSourceOffGrid) {
+  const Mixture mix = StaticMixture({-132.5}, 4.0, 20.0);
+  const auto score = test::ScoreDoa(Localize(mix.x), mix.truth, kScoreFrom_s, 10.0);
+  EXPECT_GE(score.DetectionRate(), 0.95);
+  EXPECT_LE(score.MeanError_deg(), 2.6);
+}
+
+TEST(DprtfLocalizer, TwoSources60DegreesApart) {
+  const Mixture mix = StaticMixture({60.0, 0.0}, 6.0, 20.0);
+  const auto score = test::ScoreDoa(Localize(mix.x), mix.truth, kScoreFrom_s, 10.0);
+  EXPECT_GE(score.DetectionRate(), 0.75);
+  EXPECT_LE(score.MeanError_deg(), 2.0);
+  EXPECT_LE(score.FalsePerFrame(), 0.05);
+}
+
+TEST(DprtfLocalizer, ThreeSources) {
+  const Mixture mix = StaticMixture({60.0, -100.0, 170.0}, 6.0, 20.0);
+  const auto score = test::ScoreDoa(Localize(mix.x), mix.truth, kScoreFrom_s, 10.0);
+  EXPECT_GE(score.DetectionRate(), 0.75);
+  EXPECT_LE(score.MeanError_deg(), 2.0);
+  EXPECT_LE(score.FalsePerFrame(), 0.05);
+}
+
+TEST(DprtfLocalizer, SingleSourceAt5dbSnr) {
+  const Mixture mix = StaticMixture({-45.0}, 4.0, 5.0);
+  const auto score = test::ScoreDoa(Localize(mix.x), mix.truth, kScoreFrom_s, 10.0);
+  EXPECT_GE(score.DetectionRate(), 0.9);
+  EXPECT_LE(score.MeanError_deg(), 2.0);
+  EXPECT_LE(score.FalsePerFrame(), 0.05);
+}
+
+// A continuously sounding source sweeping at `rate` deg/s after 0.5 s of noise; scored from
+// 0.5 s after its onset with a 5 deg gate.
+test::DoaScore ScoreSweep(double rate_deg_per_s, const CgmmOptions& cgmm) {
+  const auto n = static_cast<Eigen::Index>(3.0 * kFs);
+  const Eigen::VectorXf s = test::SteadyNoise(n, kFs, kSilent_s, 5);
+  const auto azimuth = [rate_deg_per_s](double t_s) { return Deg(-60.0 + rate_deg_per_s * t_s); };
+  const Eigen::MatrixXf x =
+      test::SynthesizeFreeField(AzureKinectArray(), {{azimuth, s}}, kFs, 20.0, 3);
+  const std::vector<test::ScoredSource> truth{{azimuth, [](double) { return true; }}};
+  return test::ScoreDoa(Localize(x, cgmm), truth, kSilent_s + 0.5, 5.0);
+}
+
+// With a faster EG step and no entropy term the weights follow a source moving at 10 deg/s
+// (a talker walking at 0.5 m/s, 3 m away) within 5 deg once it has been heard for 0.5 s.
+TEST(DprtfLocalizer, MovingSourceTrackedWithin5Degrees) {
+  const auto score = ScoreSweep(10.0, {.step_size = 1.0, .entropy_weight = 0.0});
+  EXPECT_GE(score.DetectionRate(), 0.9);
+  EXPECT_LE(score.MeanError_deg(), 3.0);
+  EXPECT_LE(score.FalsePerFrame(), 0.1);
+}
+
+// The reference constants (eta = 0.07, gamma = 0.1) favour sparse, steady maps: the entropy
+// term holds the old peak, so at 20 deg/s the reported peak trails by more than 5 deg most of
+// the time (doa.md section 4.4). This pins the documented behaviour of the defaults.
+TEST(DprtfLocalizer, DefaultEgLagsAMovingSource) {
+  const auto score = ScoreSweep(20.0, {});
+  EXPECT_LT(score.DetectionRate(), 0.5);
+}
+
+// Sensor noise alone: after the warm-up no frame reports a source.
+TEST(DprtfLocalizer, NoiseOnlyGivesNoDetections) {
+  const Eigen::MatrixXf x = test::SynthesizeFreeField(
+      AzureKinectArray(), {{[](double) { return 0.0; }, Eigen::VectorXf::Zero(4 * 16000)}}, kFs,
+      20.0, 17);
+  int detections = 0;
+  for (const auto& frame : Localize(x)) {
+    if (frame.t_s > 0.5) detections += static_cast<int>(frame.peaks.size());
+  }
+  EXPECT_EQ(detections, 0);
+}
+
+// A long stream: every output stays finite, the weights stay a distribution, the state keeps its
+// size and the hot path never allocates.
+TEST(DprtfLocalizer, LongStreamStaysFiniteWithoutAllocation) {
+  const Mixture mix = StaticMixture({100.0, -20.0}, 4.0, 20.0);
+  DprtfLocalizer localizer(AzureKinectArray(), {}, {}, {}, {}, {});
+  const std::size_t capacity = localizer.LastFeatures().value.capacity();
+  const Eigen::Index block = 160;  // 10 ms pushes, as an audio callback would
+  const std::size_t allocations_before = test::AllocationCount();
+  bool all_finite = true;
+  double max_sum_error = 0.0;
+  std::size_t max_peaks = 0;
+  long long frames = 0;
+  // 5 repetitions of the 4 s mixture: 20 s, 2500 frames
+  for (int rep = 0; rep < 5; ++rep) {
+    for (Eigen::Index j = 0; j + block <= mix.x.cols(); j += block) {
+      localizer.Push(mix.x.middleCols(j, block), [&](const DoaFrame& frame) {
+        all_finite = all_finite && frame.weights.allFinite();
+        max_sum_error = std::max(max_sum_error, std::abs(frame.weights.sum() - 1.0));
+        max_peaks = std::max(max_peaks, frame.peaks.size());
+        ++frames;
+      });
+    }
+  }
+  EXPECT_EQ(test::AllocationCount(), allocations_before);
+  EXPECT_GT(frames, 2450);
+  EXPECT_TRUE(all_finite);
+  EXPECT_LE(max_sum_error, 1e-4);
+  EXPECT_LE(max_peaks, 5u);
+  EXPECT_EQ(localizer.LastFeatures().value.capacity(), capacity);
+  const DprtfEstimator& estimator = localizer.Estimator();
+  for (int b = 0; b < estimator.NumBins(); ++b) {
+    ASSERT_TRUE(estimator.InformationMatrix(b).allFinite()) << "bin " << b;
+    ASSERT_TRUE(estimator.DpBlock(b).allFinite()) << "bin " << b;
+    EXPECT_EQ(estimator.InformationMatrix(b).rows(), 56);
+  }
+}
+
+TEST(DprtfLocalizer, RejectsWrongChannelCount) {
+  DprtfLocalizer localizer(AzureKinectArray(), {}, {}, {}, {}, {});
+  try {
+    localizer.Process(Eigen::MatrixXf::Zero(4, 256));
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("4 channels pushed, the array has 7"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace doaslam

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+#include "doaslam/fusion/zone_masker.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "doaslam/audio/array_geometry.hpp"
+#include "doaslam/error.hpp"
+#include "doaslam/fusion/method.hpp"
+
+namespace doaslam {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+const PinholeCamera kCam{.width = 320, .height = 240, .fx = 250.0, .fy = 250.0, .cx = 159.5, .cy = 119.5};
+
+Eigen::VectorXd Grid() {
+  Eigen::VectorXd az(72);
+  for (int i = 0; i < 72; ++i) az(i) = (-180.0 + 5.0 * (i + 1)) * kDeg;
+  return az;
+}
+
+DoaFrame PeakAt(double deg) {
+  DoaFrame f{.weights = Eigen::VectorXf::Constant(72, 0.001f)};
+  const int i = static_cast<int>(std::lround((deg + 180.0) / 5.0)) - 1;
+  f.weights(i) = 1.0f;
+  f.peaks.push_back({deg * kDeg, 1.0});
+  return f;
+}
+
+TEST(MethodSpec, NamesRoundTripAndBadNamesAreExplained) {
+  for (const auto& spec : DefaultMethods()) EXPECT_EQ(ParseMethod(spec.Name()), spec) << spec.Name();
+  EXPECT_EQ(ParseMethod("vo+doa:srp-phat").doa, DoaMethod::kSrpPhat);
+  EXPECT_EQ(ParseMethod("doaslam").mask, MaskSource::kAdaptiveZones);
+  EXPECT_TRUE(ParseMethod("doaslam+depth").UsesDoa());
+  EXPECT_FALSE(ParseMethod("vo+oracle").UsesDoa());
+  try {
+    ParseMethod("orbslam");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown method 'orbslam'"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("doaslam+depth"), std::string::npos);
+  }
+  EXPECT_THROW(ParseMethod("vo:music"), InputError);
+  EXPECT_THROW(ParseMethod("vo+doa:beamformer"), InputError);
+}
+
+TEST(ZoneMasker, UnionOfTheZonesOfAllFrames) {
+  const ZoneMasker masker(AzimuthProjector(kCam, AzureKinectCamFromArray()), Grid(),
+                          {.zones = {.adaptive = false, .min_half_width_deg = 5.0}});
+  const DoaFrame left = PeakAt(20.0), right = PeakAt(-20.0);
+  const cv::Mat mask = masker.Mask({&left, &right}, cv::Mat());
+  // 20 deg left: columns around cx - fx tan(20) = 68.5; 20 deg right: 250.5
+  EXPECT_EQ(mask.at<std::uint8_t>(10, 69), 255);
+  EXPECT_EQ(mask.at<std::uint8_t>(200, 250), 255);
+  EXPECT_EQ(mask.at<std::uint8_t>(100, 160), 0);
+  EXPECT_EQ(cv::countNonZero(masker.Mask({}, cv::Mat())), 0);
+}
+
+// A robot 2 m away in front of a wall 5 m away: the depth-refined zone keeps the robot's pixels
+// and gives the wall on both sides of it back to the odometry.
+TEST(ZoneMasker, DepthRefinementKeepsTheSourceSegmentOnly) {
+  cv::Mat depth(240, 320, CV_32F, cv::Scalar(5.0f));
+  const cv::Rect robot(55, 90, 28, 60);  // around column 68.5, across the horizon row 119.5
+  depth(robot).setTo(2.0f);
+  ZoneMaskerOptions options{.zones = {.adaptive = false, .min_half_width_deg = 15.0}, .depth_refined = true};
+  options.depth.dilate_px = 0;
+  const ZoneMasker masker(AzimuthProjector(kCam, AzureKinectCamFromArray()), Grid(), options);
+  const DoaFrame frame = PeakAt(20.0);
+  const cv::Mat mask = masker.Mask({&frame}, depth);
+  EXPECT_EQ(cv::countNonZero(mask(robot)), robot.area());
+  EXPECT_EQ(cv::countNonZero(mask), robot.area());
+  // without refinement the whole band, wall included, is masked
+  options.depth_refined = false;
+  const cv::Mat band = ZoneMasker(AzimuthProjector(kCam, AzureKinectCamFromArray()), Grid(), options).Mask({&frame}, depth);
+  EXPECT_GT(cv::countNonZero(band), 3 * robot.area());
+  // no depth along the direction: the band is kept
+  EXPECT_EQ(cv::countNonZero(masker.Mask({&frame}, cv::Mat(240, 320, CV_32F, cv::Scalar(0.0f)))),
+            cv::countNonZero(band));
+}
+
+}  // namespace
+}  // namespace doaslam
