@@ -3,11 +3,15 @@ doaslam_add_library(NAME dataset
     src/association.cpp
     src/atomic_file.cpp
     src/audio_io.cpp
+    src/builtin_scenarios.cpp
     src/calibration.cpp
     src/doa_estimates.cpp
     src/doa_groundtruth.cpp
     src/image_io.cpp
     src/objects.cpp
+    src/scenario.cpp
+    src/scenario_checks.cpp
+    src/scenario_fields.cpp
     src/sequence.cpp
     src/sequence_info.cpp
     src/sequence_writer.cpp

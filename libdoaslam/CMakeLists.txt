@@ -20,10 +20,20 @@ doaslam_add_library(NAME core
     src/fusion/azimuth_projection.cpp
     src/fusion/doa_time_association.cpp
     src/fusion/method.cpp
+    src/fusion/pipeline.cpp
     src/fusion/sound_zone.cpp
     src/fusion/zone_masker.cpp
     src/geometry/pinhole_camera.cpp
+    src/vo/frame.cpp
+    src/vo/local_ba.cpp
+    src/vo/local_map.cpp
+    src/vo/orb_extractor.cpp
+    src/vo/orb_matcher.cpp
+    src/vo/pose_optimizer.cpp
+    src/vo/quadtree_spread.cpp
+    src/vo/rgbd_odometry.cpp
+    src/vo/tracking_steps.cpp
   PUBLIC_LINK Eigen3::Eigen ${OpenCV_LIBS}
-  PRIVATE_LINK PkgConfig::SAMPLERATE PkgConfig::FFTW3F)
+  PRIVATE_LINK PkgConfig::SAMPLERATE PkgConfig::FFTW3F Ceres::ceres)
 target_include_directories(doaslam_core PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_include_directories(doaslam_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -8,8 +8,11 @@
 namespace doaslam::apps {
 
 void RegisterInfoCommand(CLI::App& app);
+void RegisterLeaderboardCommand(CLI::App& app);
 void RegisterDoaCommand(CLI::App& app);
 void RegisterEvalCommand(CLI::App& app);
 void RegisterRirCommand(CLI::App& app);
+void RegisterRunCommand(CLI::App& app);
+void RegisterSimulateCommand(CLI::App& app);
 
 }  // namespace doaslam::apps

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <numbers>
@@ -15,6 +14,7 @@
 #include "doaslam/dataset/audio_io.hpp"
 #include "doaslam/dataset/calibration.hpp"
 #include "doaslam/dataset/sequence.hpp"
+#include "doaslam/dataset/text_file.hpp"
 #include "doaslam/doa/make_localizer.hpp"
 #include "doaslam/error.hpp"
 
@@ -49,26 +49,6 @@ void ParseBins(const std::string& text, StftOptions& stft) {
       stft.last_bin >= stft.frame_length / 2) {
     throw InputError("--bins " + text + ": need 1 <= LO <= HI <= " +
                      std::to_string(stft.frame_length / 2 - 1) + " (never DC or Nyquist)");
-  }
-}
-
-// Writes `content` to file.tmp, then renames it over `file`.
-void WriteAtomically(const std::filesystem::path& file, const std::string& content) {
-  auto tmp = file;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw IoError("cannot open '" + tmp.string() + "' for writing (does the folder exist?)");
-    out << content;
-    out.flush();
-    if (!out) throw IoError("cannot write '" + tmp.string() + "' (disk full?)");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw IoError("cannot rename '" + tmp.string() + "' to '" + file.string() + "'");
   }
 }
 
@@ -159,8 +139,8 @@ void RunDoa(const DoaArgs& args) {
     localizer->Push(rec.audio.samples.middleCols(j, std::min(block, rec.audio.NumFrames() - j)),
                     on_frame);
   }
-  WriteAtomically(args.output, doa_text);
-  if (want_weights) WriteAtomically(args.weights, weights_text);
+  dataset::WriteTextFile(args.output, doa_text);
+  if (want_weights) dataset::WriteTextFile(args.weights, weights_text);
   std::cout << ToString(options.method) << ": " << frames << " frames, " << detections
             << " detections over " << Fmt("%.2f", rec.audio.Duration_s()) << " s -> " << args.output
             << "\n";

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
+#include <opencv2/core.hpp>
 
 #include "commands.hpp"
 #include "doaslam/error.hpp"
@@ -15,10 +16,16 @@ int main(int argc, char** argv) {
   CLI::App app{"doaslam: audio-visual dynamic SLAM toolkit (DOA-masked RGB-D odometry)", "doaslam"};
   app.set_version_flag("--version", std::string("doaslam ") + doaslam::kVersion);
   app.require_subcommand(1);
+  // OpenCV's own workers off: results are reproducible, and the pipeline's two threads are the
+  // only parallelism
+  cv::setNumThreads(1);
   doaslam::apps::RegisterInfoCommand(app);
+  doaslam::apps::RegisterLeaderboardCommand(app);
   doaslam::apps::RegisterDoaCommand(app);
   doaslam::apps::RegisterEvalCommand(app);
   doaslam::apps::RegisterRirCommand(app);
+  doaslam::apps::RegisterRunCommand(app);
+  doaslam::apps::RegisterSimulateCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -74,6 +74,8 @@ void WriteWav(const std::filesystem::path& file, const AudioSignal& signal) {
   {
     SndfilePtr f(sf_open(tmp.c_str(), SFM_WRITE, &info));
     if (!f) throw IoError("cannot create '" + tmp.string() + "': " + sf_strerror(nullptr));
+    // no PEAK chunk: it holds the wall-clock time, and equal signals must give equal files
+    sf_command(f.get(), SFC_SET_ADD_PEAK_CHUNK, nullptr, SF_FALSE);
     const sf_count_t written = sf_writef_float(f.get(), signal.samples.data(), signal.NumFrames());
     if (written != signal.NumFrames()) throw IoError("cannot write '" + tmp.string() + "' (disk full?)");
   }

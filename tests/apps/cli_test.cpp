@@ -1,39 +1,19 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) doaslam authors
 // The doaslam program as a user runs it: exit codes, messages and the info summary.
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "support/cli_run.hpp"
 #include "support/synthetic_sequence.hpp"
 #include "support/temp_dir.hpp"
 
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-CliRun Doaslam(const std::string& args) {
-  const std::string command = std::string(DOASLAM_BINARY) + " " + args + " 2>&1";
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
-
-bool Contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using doaslam::testing::CliRun;
+using doaslam::testing::Contains;
+constexpr auto Doaslam = doaslam::testing::RunDoaslam;
 
 TEST(Cli, VersionAndHelpOnEveryLevel) {
   const CliRun version = Doaslam("--version");

@@ -1,11 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) doaslam authors
 // `doaslam doa` as a user runs it: outputs of a synthetic recording, methods, and bad input.
-#include <sys/wait.h>
-
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -13,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/cli_run.hpp"
 #include "doaslam/dataset/audio_io.hpp"
 #include "support/free_field_synth.hpp"
 #include "support/synthetic_sequence.hpp"
@@ -20,26 +17,9 @@
 
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-CliRun Doaslam(const std::string& args) {
-  const std::string command = std::string(DOASLAM_BINARY) + " " + args + " 2>&1";
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
-
-bool Contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using doaslam::testing::CliRun;
+using doaslam::testing::Contains;
+constexpr auto Doaslam = doaslam::testing::RunDoaslam;
 
 std::vector<std::string> Lines(const std::filesystem::path& file) {
   std::ifstream in(file);

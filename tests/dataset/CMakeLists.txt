@@ -3,6 +3,7 @@ doaslam_add_test(MODULE dataset
     association_test.cpp
     calibration_test.cpp
     parser_fuzz_test.cpp
+    scenario_test.cpp
     sequence_errors_test.cpp
     sequence_roundtrip_test.cpp
     text_parsers_test.cpp

@@ -10,8 +10,12 @@ doaslam_add_test(MODULE core
     doa/dprtf_localizer_test.cpp
     doa/peak_picker_test.cpp
     fusion/azimuth_projection_test.cpp
+    fusion/pipeline_test.cpp
     fusion/sound_zone_test.cpp
     fusion/zone_masker_test.cpp
     geometry/pinhole_camera_test.cpp
+    vo/local_ba_test.cpp
+    vo/orb_extractor_test.cpp
+    vo/pose_optimizer_test.cpp
     ../support/alloc_counter.cpp
   LINK doaslam::core)

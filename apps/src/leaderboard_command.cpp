@@ -1,0 +1,311 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+// `doaslam leaderboard SEQ...|SUITE_DIR --methods ... -o REPORT_DIR`: every method on every
+// sequence, scored, tabulated and reported. Runs are cached by sequence content, method and
+// version, so an interrupted or repeated leaderboard reuses finished runs.
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "doaslam/dataset/doa_estimates.hpp"
+#include "doaslam/dataset/image_io.hpp"
+#include "doaslam/dataset/text_file.hpp"
+#include "doaslam/dataset/trajectory_io.hpp"
+#include "doaslam/error.hpp"
+#include "doaslam/eval/leaderboard.hpp"
+#include "doaslam/eval/report.hpp"
+#include "doaslam/version.hpp"
+#include "method_runner.hpp"
+#include "progress_bar.hpp"
+
+namespace doaslam::apps {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct LeaderboardArgs {
+  std::vector<std::string> inputs;
+  std::string methods = "vo,vo+doa,doaslam,doaslam+depth,vo+oracle,vo+doa:srp-phat,vo+doa:music";
+  std::string output;
+  int jobs = 1;
+};
+
+// FNV-1a, 64 bit
+std::uint64_t Fnv(std::uint64_t h, std::string_view bytes) {
+  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+// Content signature of a sequence: every file's path and size, and the bytes of its text files.
+std::string SequenceKey(const fs::path& dir, const std::string& method) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) files.push_back(fs::relative(e.path(), dir));
+  }
+  std::sort(files.begin(), files.end());
+  std::uint64_t h = Fnv(1469598103934665603ull, std::string(kVersion) + "|" + method);
+  for (const auto& f : files) {
+    const auto size = fs::file_size(dir / f);
+    h = Fnv(h, f.string() + "|" + std::to_string(size));
+    const auto ext = f.extension().string();
+    if ((ext == ".txt" || ext == ".yaml") && size < (8u << 20)) h = Fnv(h, dataset::ReadTextFile(dir / f));
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+std::vector<fs::path> ExpandInputs(const std::vector<std::string>& inputs) {
+  std::vector<fs::path> sequences;
+  for (const auto& in : inputs) {
+    const fs::path p(in);
+    if (!fs::is_directory(p)) throw InputError("'" + in + "' is not a folder");
+    if (fs::exists(p / "rgb.txt")) {
+      sequences.push_back(p);
+      continue;
+    }
+    std::vector<fs::path> children;
+    for (const auto& e : fs::directory_iterator(p)) {
+      if (e.is_directory() && fs::exists(e.path() / "rgb.txt")) children.push_back(e.path());
+    }
+    if (children.empty()) throw InputError("'" + in + "' is neither a sequence nor a folder of sequences");
+    std::sort(children.begin(), children.end());
+    sequences.insert(sequences.end(), children.begin(), children.end());
+  }
+  return sequences;
+}
+
+struct Task {
+  fs::path sequence;
+  std::string name;
+  MethodSpec method;
+  fs::path run_dir;
+};
+
+// The cached products of one run (what the scores and the report need).
+struct CachedRun {
+  Trajectory trajectory;
+  std::vector<dataset::DoaEstimate> doa;
+  nlohmann::json info;  // timings, frames, lost, zones counts, failure
+  std::optional<eval::DoaWeightMap> weights;
+  cv::Mat sample_frame;
+};
+
+void SaveWeights(const fs::path& file, const eval::DoaWeightMap& w) {
+  nlohmann::json j{{"method", w.method}, {"t_s", w.t_s},
+                   {"azimuth_rad", std::vector<double>(w.azimuth_rad.data(), w.azimuth_rad.data() + w.azimuth_rad.size())},
+                   {"rows", w.weights.rows()}, {"cols", w.weights.cols()},
+                   {"weights", std::vector<float>(w.weights.data(), w.weights.data() + w.weights.size())}};
+  dataset::WriteTextFile(file, j.dump());
+}
+
+eval::DoaWeightMap LoadWeights(const fs::path& file) {
+  const auto j = nlohmann::json::parse(dataset::ReadTextFile(file));
+  eval::DoaWeightMap w{.method = j["method"], .t_s = j["t_s"].get<std::vector<double>>()};
+  const auto az = j["azimuth_rad"].get<std::vector<double>>();
+  w.azimuth_rad = Eigen::Map<const Eigen::VectorXd>(az.data(), static_cast<Eigen::Index>(az.size()));
+  const auto values = j["weights"].get<std::vector<float>>();
+  w.weights = Eigen::Map<const Eigen::MatrixXf>(values.data(), j["rows"].get<Eigen::Index>(), j["cols"].get<Eigen::Index>());
+  return w;
+}
+
+// Runs the task unless its cache is complete; returns the cached products.
+CachedRun RunOrLoad(const Task& task, const std::function<void(std::size_t, std::size_t)>& progress) {
+  const std::string key = SequenceKey(task.sequence, task.method.Name());
+  const fs::path key_file = task.run_dir / "key.txt";
+  const bool cached = fs::exists(key_file) && dataset::ReadTextFile(key_file) == key;
+  if (!cached) {
+    fs::remove_all(task.run_dir);
+    fs::create_directories(task.run_dir);
+    nlohmann::json info;
+    try {
+      const auto seq = dataset::Sequence::Open(task.sequence);
+      RunRequest request{.method = task.method, .keep_weights = task.method.UsesDoa()};
+      const RunOutput out = RunOnSequence(seq, request, progress);
+      dataset::WriteTumTrajectory(task.run_dir / "traj.txt", out.trajectory);
+      if (task.method.UsesDoa()) dataset::WriteDoaEstimates(task.run_dir / "doa.txt", out.doa);
+      if (out.weights && !out.weights->t_s.empty()) SaveWeights(task.run_dir / "weights.json", *out.weights);
+      if (!out.sample_frame.empty()) dataset::WritePng(task.run_dir / "sample.png", out.sample_frame);
+      std::size_t lost = 0;
+      for (const auto& f : out.frames) lost += f.state == vo::TrackingState::kLost;
+      const auto& t = out.timings;
+      info = {{"frames", out.frames.size()}, {"lost", lost}, {"vo_s", t.vo_compute_s},
+              {"doa_s", t.doa_compute_s}, {"wall_s", t.wall_s}, {"audio_s", t.audio_duration_s}};
+      if (out.inliers_counted > 0) info["inliers_on_moving"] = {out.inliers_on_moving, out.inliers_counted};
+      if (out.zones) {
+        info["zones"] = {out.zones->predicted_px, out.zones->truth_px, out.zones->intersection_px, out.zones->union_px};
+      }
+    } catch (const doaslam::Error& e) {
+      info = {{"failure", e.what()}};
+    }
+    dataset::WriteTextFile(task.run_dir / "info.json", info.dump(2));
+    dataset::WriteTextFile(key_file, key);  // last: marks the run complete
+  }
+  CachedRun run;
+  run.info = nlohmann::json::parse(dataset::ReadTextFile(task.run_dir / "info.json"));
+  if (fs::exists(task.run_dir / "traj.txt")) run.trajectory = dataset::ReadTumTrajectory(task.run_dir / "traj.txt");
+  if (fs::exists(task.run_dir / "doa.txt")) run.doa = dataset::ReadDoaEstimates(task.run_dir / "doa.txt");
+  if (fs::exists(task.run_dir / "weights.json")) run.weights = LoadWeights(task.run_dir / "weights.json");
+  if (fs::exists(task.run_dir / "sample.png")) run.sample_frame = dataset::ReadRgb(task.run_dir / "sample.png");
+  return run;
+}
+
+eval::MethodResult Score(const Task& task, const CachedRun& run, const dataset::Sequence& seq,
+                         std::optional<eval::AteResult>* ate) {
+  eval::MethodResult r{.sequence = task.name, .method = task.method.Name()};
+  if (run.info.contains("failure")) {
+    r.failure = run.info["failure"];
+    return r;
+  }
+  r.frames = run.info["frames"];
+  r.lost_frames = run.info["lost"];
+  const double vo_s = run.info["vo_s"], wall_s = run.info["wall_s"];
+  r.vo_fps = vo_s > 0 ? static_cast<double>(r.frames) / vo_s : 0.0;
+  r.pipeline_fps = wall_s > 0 ? static_cast<double>(r.frames) / wall_s : 0.0;
+  if (seq.GroundTruth() && run.trajectory.size() >= 3) {
+    try {
+      *ate = eval::ComputeAte(*seq.GroundTruth(), run.trajectory);
+      r.ate_m = (*ate)->translation_m;
+      const auto rpe = eval::ComputeRpe(*seq.GroundTruth(), run.trajectory);
+      r.rpe_trans_m = rpe.translation_m;
+      r.rpe_rot_deg = rpe.rotation_deg;
+    } catch (const InputError&) {
+      // too little overlap for a score: left empty, shown as n/a
+    }
+  }
+  if (task.method.UsesDoa()) {
+    const double audio_s = run.info["audio_s"];
+    r.doa_realtime_factor = audio_s > 0 ? run.info["doa_s"].get<double>() / audio_s : 0.0;
+    if (seq.DoaGroundTruth() && !seq.DoaGroundTruth()->empty()) {
+      r.doa = eval::ComputeDoaMetrics(*seq.DoaGroundTruth(), run.doa);
+    }
+  }
+  if (run.info.contains("inliers_on_moving")) {
+    const auto c = run.info["inliers_on_moving"];
+    r.moving_inlier_share = c[0].get<double>() / c[1].get<double>();
+  }
+  if (run.info.contains("zones")) {
+    const auto z = run.info["zones"];
+    r.zones = eval::MaskScores{z[0], z[1], z[2], z[3]};
+  }
+  return r;
+}
+
+void RunLeaderboard(const LeaderboardArgs& args) {
+  std::vector<MethodSpec> methods;
+  std::vector<std::string> method_names;
+  std::string list = args.methods;
+  for (std::size_t start = 0; start <= list.size();) {
+    const auto comma = std::min(list.find(',', start), list.size());
+    const std::string name = list.substr(start, comma - start);
+    if (!name.empty()) {
+      try {
+        methods.push_back(ParseMethod(name));
+      } catch (const InputError& e) {
+        throw InputError(std::string("--methods: ") + e.what());
+      }
+      method_names.push_back(methods.back().Name());
+    }
+    start = comma + 1;
+  }
+  if (methods.empty()) throw InputError("--methods is empty");
+  const auto sequences = ExpandInputs(args.inputs);
+  const fs::path out_dir(args.output);
+  fs::create_directories(out_dir / "runs");
+
+  std::vector<Task> tasks;
+  for (const auto& seq : sequences) {
+    const std::string name = fs::absolute(seq).lexically_normal().filename().string();
+    for (const auto& m : methods) {
+      std::string safe = m.Name();
+      std::replace(safe.begin(), safe.end(), ':', '_');
+      tasks.push_back({seq, name, m, out_dir / "runs" / name / safe});
+    }
+  }
+
+  // run (or load) every task, `jobs` at a time
+  std::vector<CachedRun> runs(tasks.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex print_mutex;
+  std::exception_ptr error;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < tasks.size(); i = next++) {
+      try {
+        // one bar per run when runs go one at a time (parallel bars would overwrite each other)
+        std::unique_ptr<ProgressBar> bar;
+        const std::string label = tasks[i].name + " " + tasks[i].method.Name();
+        runs[i] = RunOrLoad(tasks[i], [&](std::size_t done, std::size_t total) {
+          if (args.jobs != 1) return;
+          if (!bar) bar = std::make_unique<ProgressBar>(label, total);
+          bar->Update(done);
+        });
+        if (args.jobs != 1) {
+          std::lock_guard<std::mutex> lock(print_mutex);
+          std::fprintf(stderr, "done: %s\n", label.c_str());
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(print_mutex);
+        if (!error) error = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::max(1, args.jobs); ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+
+  // score, tabulate, report
+  std::vector<eval::MethodResult> results;
+  std::vector<eval::ReportSequence> report;
+  for (const auto& seq_dir : sequences) {
+    const auto seq = dataset::Sequence::Open(seq_dir);
+    eval::ReportSequence section{.name = fs::absolute(seq_dir).lexically_normal().filename().string()};
+    if (seq.GroundTruth()) section.groundtruth = *seq.GroundTruth();
+    if (seq.DoaGroundTruth()) section.doa_groundtruth = *seq.DoaGroundTruth();
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      if (tasks[i].sequence != seq_dir) continue;
+      std::optional<eval::AteResult> ate;
+      results.push_back(Score(tasks[i], runs[i], seq, &ate));
+      if (!runs[i].trajectory.empty()) section.estimates.push_back({tasks[i].method.Name(), runs[i].trajectory});
+      if (ate) section.ate.push_back({tasks[i].method.Name(), *ate});
+      const bool main_method = tasks[i].method.mask == MaskSource::kAdaptiveZones && tasks[i].method.doa == DoaMethod::kDprtf;
+      if ((main_method || !section.doa) && runs[i].weights) section.doa = runs[i].weights;
+      if ((main_method || section.sample_frame.empty()) && !runs[i].sample_frame.empty()) {
+        section.sample_frame = runs[i].sample_frame;
+        section.sample_caption = "middle frame with the sound zones of " + tasks[i].method.Name() + " (red)";
+      }
+    }
+    report.push_back(std::move(section));
+  }
+  const std::string md = eval::LeaderboardMarkdown(results, method_names);
+  dataset::WriteTextFile(out_dir / "leaderboard.csv", eval::LeaderboardCsv(results));
+  dataset::WriteTextFile(out_dir / "leaderboard.md", md);
+  dataset::WriteTextFile(out_dir / "report.html", eval::ReportHtml("doaslam leaderboard", md, report));
+  std::cout << md << "\nreport: " << (out_dir / "report.html").string() << "\n";
+}
+
+}  // namespace
+
+void RegisterLeaderboardCommand(CLI::App& app) {
+  auto args = std::make_shared<LeaderboardArgs>();
+  auto* cmd = app.add_subcommand("leaderboard", "Run methods on sequences and write tables and an HTML report");
+  cmd->add_option("SEQ", args->inputs, "Sequence folders, or folders of sequences")->required();
+  cmd->add_option("--methods", args->methods, "Comma-separated methods (see doaslam run --help)");
+  cmd->add_option("-o,--output", args->output, "Report folder (runs are cached inside it)")->required();
+  cmd->add_option("--jobs", args->jobs, "Runs in parallel (each uses two threads)")->check(CLI::Range(1, 64));
+  cmd->callback([args] { RunLeaderboard(*args); });
+}
+
+}  // namespace doaslam::apps

@@ -1,0 +1,206 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+#include "method_runner.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include <opencv2/imgproc.hpp>
+
+#include "doaslam/dataset/image_io.hpp"
+#include "doaslam/error.hpp"
+
+namespace doaslam::apps {
+
+namespace {
+
+double MedianInterval_s(const std::vector<dataset::RgbdFrame>& frames) {
+  std::vector<double> dt;
+  for (std::size_t i = 1; i < frames.size(); ++i) dt.push_back(frames[i].rgb_t_s - frames[i - 1].rgb_t_s);
+  if (dt.empty()) return 1.0 / 30.0;
+  std::nth_element(dt.begin(), dt.begin() + static_cast<long>(dt.size() / 2), dt.end());
+  return dt[dt.size() / 2];
+}
+
+// depth in metres must look like a room: a wrong depth scale shows in the median
+void CheckInputs(const dataset::Sequence& seq) {
+  if (seq.Frames().empty()) {
+    throw InputError("sequence '" + seq.Dir().string() +
+                     "' has no associated rgb/depth pairs (is depth.txt empty or missing?)");
+  }
+  const PinholeCamera& cam = seq.GetCalibration().camera;
+  const cv::Mat rgb = seq.LoadRgb(0);
+  const cv::Mat depth = seq.LoadDepth_m(0);
+  if (rgb.cols != cam.width || rgb.rows != cam.height || depth.size() != rgb.size()) {
+    throw InputError("sequence '" + seq.Dir().string() + "': images are " +
+                     std::to_string(rgb.cols) + "x" + std::to_string(rgb.rows) + " (depth " +
+                     std::to_string(depth.cols) + "x" + std::to_string(depth.rows) +
+                     ") but the calibration (" + seq.CalibrationSource() + ") says " +
+                     std::to_string(cam.width) + "x" + std::to_string(cam.height));
+  }
+  std::vector<float> valid;
+  for (int v = 0; v < depth.rows; v += 4) {
+    for (int u = 0; u < depth.cols; u += 4) {
+      const float z = depth.at<float>(v, u);
+      if (z > 0.f) valid.push_back(z);
+    }
+  }
+  if (valid.empty()) {
+    throw InputError("sequence '" + seq.Dir().string() + "': the first depth image (" +
+                     seq.Frames()[0].depth_path + ") has no valid pixel");
+  }
+  std::nth_element(valid.begin(), valid.begin() + static_cast<long>(valid.size() / 2), valid.end());
+  const double median_m = valid[valid.size() / 2];
+  if (median_m > 20.0 || median_m < 0.05) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof(buffer), "%.4g", median_m);
+    throw InputError("sequence '" + seq.Dir().string() + "': median depth of " +
+                     seq.Frames()[0].depth_path + " is " + buffer +
+                     " m, outside 0.05..20 m; check depth_scale in the calibration (" +
+                     seq.CalibrationSource() + ")");
+  }
+}
+
+cv::Mat DrawMask(const cv::Mat& bgr, const cv::Mat& mask) {
+  cv::Mat out = bgr.clone();
+  if (mask.empty()) return out;
+  cv::Mat red(out.size(), CV_8UC3, cv::Scalar(0, 0, 255));
+  cv::Mat blended;
+  cv::addWeighted(out, 0.55, red, 0.45, 0.0, blended);
+  blended.copyTo(out, mask);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  cv::drawContours(out, contours, -1, cv::Scalar(0, 0, 255), 2);
+  return out;
+}
+
+}  // namespace
+
+RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
+                        const std::function<void(std::size_t, std::size_t)>& progress) {
+  const auto& cal = seq.GetCalibration();
+  const MethodSpec& method = request.method;
+  const auto& frames = seq.Frames();
+  CheckInputs(seq);
+  if (method.mask == MaskSource::kOracle && seq.MaskList().empty()) {
+    throw InputError("method vo+oracle needs ground-truth masks (mask.txt), and '" + seq.Dir().string() +
+                     "' has none");
+  }
+  std::optional<AudioSignal> audio;
+  if (method.UsesDoa() && !request.doa) {
+    if (!seq.HasAudio()) {
+      throw InputError("method '" + method.Name() + "' needs audio, and '" + seq.Dir().string() +
+                       "' has no audio.wav");
+    }
+    audio = seq.LoadAudio(request.pipeline.doa.stft.sample_rate_hz);
+  }
+  if (method.UsesDoa() && !cal.array) {
+    throw InputError("method '" + method.Name() + "' needs the microphone array: '" + seq.Dir().string() +
+                     "' has no array block in its calibration");
+  }
+  if (!request.masks_dir.empty()) std::filesystem::create_directories(request.masks_dir);
+
+  // sounding objects, for scoring the zones against the instance masks
+  std::set<int> sounding;
+  for (const auto& o : seq.Objects()) {
+    if (o.emits_sound) sounding.insert(o.id);
+  }
+  const bool score_zones = method.UsesDoa() && !seq.MaskList().empty() && !sounding.empty();
+  const bool has_masks = !seq.MaskList().empty();
+
+  FusionPipeline pipeline(method, cal.camera, cal.cam_from_array, cal.array, request.pipeline);
+  RunOutput out;
+  if (score_zones) out.zones = eval::MaskScores{};
+  if (request.keep_weights && method.UsesDoa()) {
+    out.weights = eval::DoaWeightMap{.method = ToString(method.doa)};
+  }
+  std::vector<Eigen::VectorXf> weight_columns;
+  const std::size_t sample_index = frames.size() / 2;
+  std::size_t next = 0;
+  cv::Mat ids;  // instance ids of the current image (CV_16U), when the sequence has masks
+  const auto next_image = [&](RgbdInput& in) {
+        if (next >= frames.size()) return false;
+        in.t_s = frames[next].rgb_t_s;
+        in.image = seq.LoadRgb(next);
+        in.depth_m = seq.LoadDepth_m(next);
+        in.oracle_mask.release();
+        ids.release();
+        if (has_masks) {
+          ids = seq.LoadMaskNear(in.t_s);
+          if (ids.empty() && method.mask == MaskSource::kOracle) {
+            throw InputError("no ground-truth mask for the image at t = " + std::to_string(in.t_s));
+          }
+          if (!ids.empty() && method.mask == MaskSource::kOracle) in.oracle_mask = ids != 0;
+        }
+        ++next;
+        return true;
+      };
+  const auto on_frame = [&](const RgbdInput& in, const PipelineFrame& f) {
+        const std::size_t i = out.frames.size();
+        out.frames.push_back(f.odometry);
+        out.trajectory.push_back({in.t_s, f.odometry.world_from_cam});
+        if (score_zones && !ids.empty() && !f.mask.empty()) out.zones->Add(f.mask, ids, sounding);
+        if (!ids.empty()) {
+          const auto [on_moving, counted] = eval::CountOnMovingObjects(f.odometry.inlier_px, ids);
+          out.inliers_on_moving += on_moving;
+          out.inliers_counted += counted;
+        }
+        if (!request.masks_dir.empty() && !f.mask.empty()) {
+          char name[64];
+          std::snprintf(name, sizeof(name), "%.6f.png", in.t_s);
+          dataset::WritePng(std::filesystem::path(request.masks_dir) / name, f.mask);
+        }
+        if (i == sample_index) out.sample_frame = DrawMask(in.image, f.mask);
+        if (progress) progress(i + 1, frames.size());
+      };
+  const auto on_doa = [&](const DoaFrame& f) {
+        for (const auto& p : f.peaks) out.doa.push_back({f.t_s, p.azimuth_rad * 180.0 / 3.14159265358979323846, p.weight});
+        if (out.weights) {
+          out.weights->t_s.push_back(f.t_s);
+          weight_columns.push_back(f.weights);
+        }
+      };
+  const double interval_s = MedianInterval_s(frames);
+  out.timings = request.doa
+                    ? pipeline.RunWithDoa(*request.doa, interval_s, next_image, on_frame)
+                    : pipeline.Run(audio ? &*audio : nullptr,
+                                   seq.AudioStart() ? seq.AudioStart()->t_first_sample_s : 0.0,
+                                   interval_s, next_image, on_frame, on_doa);
+  if (out.weights && !weight_columns.empty()) {
+    const auto rows = weight_columns.front().size();
+    out.weights->weights.resize(rows, static_cast<Eigen::Index>(weight_columns.size()));
+    for (std::size_t k = 0; k < weight_columns.size(); ++k) out.weights->weights.col(static_cast<Eigen::Index>(k)) = weight_columns[k];
+    const auto grid = MakeCandidateGrid(*cal.array, request.pipeline.doa.grid);
+    out.weights->azimuth_rad = grid.azimuth_rad;
+  }
+  return out;
+}
+
+std::string FrameStatsCsv(const RunOutput& output) {
+  std::string csv = "frame,t_s,state,features,matched,inliers,local_points,keyframe,extract_ms,"
+                    "track_ms,local_map_ms,mapping_ms,local_ba_ms,total_ms\n";
+  char line[320];
+  for (std::size_t i = 0; i < output.frames.size(); ++i) {
+    const auto& r = output.frames[i];
+    const auto& s = r.stats;
+    std::snprintf(line, sizeof(line), "%zu,%.6f,%s,%d,%d,%d,%d,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n", i,
+                  r.t_s, vo::ToString(r.state).c_str(), s.features, s.matched, s.inliers,
+                  s.local_points, s.keyframe ? 1 : 0, s.extract_ms, s.track_ms, s.local_map_ms,
+                  s.mapping_ms, s.local_ba_ms, s.total_ms);
+    csv += line;
+  }
+  return csv;
+}
+
+std::vector<DoaFrame> DoaFramesFromEstimates(const std::vector<dataset::DoaEstimate>& estimates) {
+  std::vector<DoaFrame> frames;
+  for (const auto& e : estimates) {
+    if (frames.empty() || frames.back().t_s != e.t_s) frames.push_back({.t_s = e.t_s});
+    frames.back().peaks.push_back({e.azimuth_deg * 3.14159265358979323846 / 180.0, e.weight});
+  }
+  return frames;
+}
+
+}  // namespace doaslam::apps

@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+// `doaslam run SEQ --method M`: one method of the family over a sequence: a TUM trajectory,
+// per-frame statistics and, on request, the masks it used.
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "doaslam/dataset/doa_estimates.hpp"
+#include "doaslam/dataset/sequence.hpp"
+#include "doaslam/dataset/text_file.hpp"
+#include "doaslam/dataset/trajectory_io.hpp"
+#include "doaslam/error.hpp"
+#include "method_runner.hpp"
+#include "progress_bar.hpp"
+
+namespace doaslam::apps {
+
+namespace {
+
+struct RunArgs {
+  std::string seq;
+  std::string method = "vo";
+  std::string output = "traj.txt";
+  std::string stats;
+  std::string calibration;
+  std::string masks;
+  std::string doa;
+  bool realtime = false;
+};
+
+void PrintSummary(const RunOutput& out, const std::string& method) {
+  int lost = 0, relocalised = 0, keyframes = 0;
+  std::vector<double> ms;
+  for (const auto& r : out.frames) {
+    lost += r.state == vo::TrackingState::kLost;
+    relocalised += r.state == vo::TrackingState::kRelocalised;
+    keyframes += r.stats.keyframe;
+    ms.push_back(r.stats.total_ms);
+  }
+  std::nth_element(ms.begin(), ms.begin() + static_cast<long>(ms.size() / 2), ms.end());
+  const double median_ms = ms[ms.size() / 2];
+  const auto& t = out.timings;
+  std::printf("%s: frames %zu, lost %d, relocalised %d, keyframes %d; odometry median %.2f ms/frame "
+              "(%.1f fps on one thread, without image decoding); whole run %.1f frames/s\n",
+              method.c_str(), out.frames.size(), lost, relocalised, keyframes, median_ms,
+              1000.0 / median_ms, static_cast<double>(out.frames.size()) / t.wall_s);
+  if (t.audio_duration_s > 0) {
+    std::printf("doa: %zu frames, real-time factor %.4f (%.2f s of compute for %.2f s of audio)\n",
+                t.doa_frames, t.doa_compute_s / t.audio_duration_s, t.doa_compute_s, t.audio_duration_s);
+  }
+  if (t.dropped > 0) std::printf("realtime: %zu of %zu images dropped\n", t.dropped, t.images);
+}
+
+MethodSpec ParseMethodOption(const std::string& name) {
+  try {
+    return ParseMethod(name);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--method: ") + e.what());
+  }
+}
+
+void Run(const RunArgs& args) {
+  const MethodSpec method = ParseMethodOption(args.method);
+  dataset::SequenceOptions options;
+  if (!args.calibration.empty()) options.calibration = args.calibration;
+  const dataset::Sequence seq = dataset::Sequence::Open(args.seq, options);
+  for (const auto& w : seq.Warnings()) std::cerr << w << "\n";
+  RunRequest request{.method = method, .masks_dir = args.masks};
+  request.pipeline.realtime = args.realtime;
+  if (!args.doa.empty()) request.doa = DoaFramesFromEstimates(dataset::ReadDoaEstimates(args.doa));
+  std::unique_ptr<ProgressBar> bar;
+  const RunOutput out = RunOnSequence(seq, request, [&](std::size_t done, std::size_t total) {
+    if (!bar) bar = std::make_unique<ProgressBar>(request.method.Name(), total);
+    bar->Update(done);
+  });
+  bar.reset();
+  dataset::WriteTumTrajectory(args.output, out.trajectory);
+  if (!args.stats.empty()) dataset::WriteTextFile(args.stats, FrameStatsCsv(out));
+  PrintSummary(out, request.method.Name());
+}
+
+}  // namespace
+
+void RegisterRunCommand(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  auto* cmd = app.add_subcommand("run", "Run a method over a sequence and write its trajectory");
+  cmd->add_option("SEQ", args->seq, "Sequence folder (doaslam format or plain TUM RGB-D)")->required();
+  cmd->add_option("--method", args->method,
+                  "vo, vo+doa, doaslam, doaslam+depth, vo+oracle, or vo+doa:<srp-phat|music|"
+                  "normmusic|gcc-phat> (zone methods take any DOA localiser after ':')");
+  cmd->add_option("-o,--output", args->output, "TUM trajectory to write (camera-to-world)");
+  cmd->add_option("--stats", args->stats, "CSV of per-frame state, counts and stage times");
+  cmd->add_option("--calibration", args->calibration, "calibration.yaml to use instead of the folder's")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--masks", args->masks, "Folder for the exclusion mask of every image (PNG)");
+  cmd->add_option("--doa", args->doa, "doa.txt to use instead of running DOA on the audio")
+      ->check(CLI::ExistingFile);
+  cmd->add_flag("--realtime", args->realtime, "Replay at sensor rate and report dropped images");
+  cmd->callback([args] { Run(*args); });
+}
+
+}  // namespace doaslam::apps

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+// One rendered 640x480 RGB-D frame of the built-in `mo1` scenario (issue goal: >= 60 frames/s
+// on one core), without and with the instance-mask pass.
+#include <benchmark/benchmark.h>
+
+#include "doaslam/dataset/scenario.hpp"
+#include "doaslam/sim/renderer.hpp"
+#include "doaslam/sim/scenario_motion.hpp"
+#include "doaslam/sim/scene_model.hpp"
+
+namespace {
+
+void BM_RenderMo1(benchmark::State& state) {
+  const bool with_mask = state.range(0) != 0;
+  const doaslam::dataset::Scenario s = doaslam::dataset::BuiltinScenario("mo1");
+  const doaslam::sim::ScenarioMotion motion = doaslam::sim::PlanScenarioMotion(s);
+  doaslam::sim::Renderer renderer(doaslam::sim::BuildSceneModel(s));
+  doaslam::sim::RenderedFrame frame;
+  int k = 0;
+  for (auto _ : state) {
+    const double t = (k++ % 600) / s.camera.rate_hz;
+    for (std::size_t i = 0; i < s.robots.size(); ++i)
+      renderer.SetBodyPose(i, motion.WorldFromRobot(i, t));
+    renderer.SetCameraPose(motion.WorldFromCam(t));
+    renderer.Render(&frame, with_mask);
+    benchmark::DoNotOptimize(frame.depth_m.data);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel(std::to_string(frame.bgr.cols) + "x" + std::to_string(frame.bgr.rows) +
+                 (with_mask ? " rgb+depth+mask" : " rgb+depth"));
+}
+BENCHMARK(BM_RenderMo1)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace

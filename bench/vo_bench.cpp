@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+// VO stages at 640x480 on deterministic synthetic inputs (style.md §7.8): ORB extraction with
+// 1000 features, projection matching, pose-only optimisation, and one full tracked frame.
+#include <cmath>
+#include <random>
+
+#include <benchmark/benchmark.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "doaslam/vo/orb_matcher.hpp"
+#include "doaslam/vo/pose_optimizer.hpp"
+#include "doaslam/vo/rgbd_odometry.hpp"
+
+namespace doaslam::vo {
+namespace {
+
+// a seeded blob texture with a slanted-plane depth, shifted by `shift_px` to the right
+struct SyntheticRgbd {
+  cv::Mat gray;
+  cv::Mat depth_m;
+};
+
+SyntheticRgbd MakeInput(double shift_px) {
+  cv::Mat big(480, 700, CV_8UC1, cv::Scalar(128));
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> x(0, 699), y(0, 479), r(2, 14), g(0, 255);
+  for (int i = 0; i < 3000; ++i) {
+    cv::rectangle(big, cv::Rect(x(rng), y(rng), r(rng), r(rng)), cv::Scalar(g(rng)), cv::FILLED);
+  }
+  SyntheticRgbd out;
+  const cv::Mat warp = (cv::Mat_<double>(2, 3) << 1, 0, 20 + shift_px, 0, 1, 0);
+  cv::warpAffine(big, out.gray, warp, cv::Size(640, 480), cv::INTER_LINEAR);
+  out.depth_m.create(480, 640, CV_32F);
+  for (int v = 0; v < 480; ++v) {
+    for (int u = 0; u < 640; ++u)
+      out.depth_m.at<float>(v, u) = 1.5f + 0.001f * static_cast<float>(u + v);
+  }
+  return out;
+}
+
+void BM_OrbExtract1000(benchmark::State& state) {
+  const SyntheticRgbd in = MakeInput(0.0);
+  OrbExtractor extractor;
+  for (auto _ : state) {
+    OrbFeatures f = extractor.Extract(in.gray);
+    benchmark::DoNotOptimize(f.descriptors.data);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_OrbExtract1000)->Unit(benchmark::kMillisecond);
+
+void BM_MatchByProjection(benchmark::State& state) {
+  const PinholeCamera cam;
+  OrbExtractor extractor;
+  const SyntheticRgbd a = MakeInput(0.0);
+  const SyntheticRgbd b = MakeInput(3.0);
+  const Frame fa = MakeFrame(extractor.Extract(a.gray), a.depth_m, cam, 40.0, 0.0);
+  const Frame fb = MakeFrame(extractor.Extract(b.gray), b.depth_m, cam, 40.0, 0.0);
+  // every keypoint of a is a "map point" predicted 3 px to the right, searched at radius 15
+  std::vector<ProjectedPoint> points;
+  for (std::size_t i = 0; i < fa.Size(); ++i) {
+    points.push_back({static_cast<int>(i), fa.uv[i] + Eigen::Vector2d(3.0, 0.0), -1.0, fa.octave[i],
+                      15.0, &fa.descriptors[i]});
+  }
+  const ProjectionMatchOptions options{.ratio = 1.0, .levels_above = 1};
+  std::vector<int> point_of_kp;
+  for (auto _ : state) {
+    point_of_kp.assign(fb.Size(), -1);
+    benchmark::DoNotOptimize(MatchByProjection(fb, points, options, point_of_kp));
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(points.size()));
+}
+BENCHMARK(BM_MatchByProjection)->Unit(benchmark::kMillisecond);
+
+void BM_OptimizePose400(benchmark::State& state) {
+  const PinholeCamera cam;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> xy(-1.5, 1.5), z(1.0, 4.0);
+  std::normal_distribution<double> noise(0.0, 0.7);
+  Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();
+  truth.translation() = Eigen::Vector3d(0.02, -0.01, 0.03);
+  std::vector<PoseObservation> obs;
+  for (int i = 0; i < 400; ++i) {
+    const Eigen::Vector3d pc(xy(rng), xy(rng), z(rng));
+    PoseObservation o;
+    o.p_in_world = truth.inverse() * pc;
+    o.uv = cam.Project(pc) + Eigen::Vector2d(noise(rng), noise(rng));
+    o.u_right = o.uv.x() - 40.0 / pc.z();
+    if (i % 10 == 0) o.uv += Eigen::Vector2d(30.0, 20.0);  // 10 % outliers
+    obs.push_back(o);
+  }
+  for (auto _ : state) {
+    // from the identity, about 4 cm and no rotation off
+    benchmark::DoNotOptimize(OptimizePose(obs, Eigen::Isometry3d::Identity(), cam, 40.0));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_OptimizePose400)->Unit(benchmark::kMillisecond);
+
+void BM_VoFrame(benchmark::State& state) {
+  // a warmed-up tracker alternates between two shifted views; each iteration is one frame
+  const PinholeCamera cam;
+  const SyntheticRgbd a = MakeInput(0.0);
+  const SyntheticRgbd b = MakeInput(2.0);
+  RgbdOdometry odometry(cam);
+  double t_s = 0.0;
+  for (int i = 0; i < 4; ++i, t_s += 1.0 / 30)
+    odometry.Track(i % 2 ? b.gray : a.gray, i % 2 ? b.depth_m : a.depth_m, t_s);
+  int i = 0;
+  for (auto _ : state) {
+    const SyntheticRgbd& in = (i++ % 2) ? b : a;
+    benchmark::DoNotOptimize(odometry.Track(in.gray, in.depth_m, t_s));
+    t_s += 1.0 / 30;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_VoFrame)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace doaslam::vo

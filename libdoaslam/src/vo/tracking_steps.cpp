@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+// Tracking steps of RgbdOdometry: motion model, keyframe fallback with PnP RANSAC, local map
+// (ORB-SLAM2 TrackWithMotionModel, TrackReferenceKeyFrame, TrackLocalMap; vo.md §1.4, §6).
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Core>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
+
+#include "doaslam/vo/orb_matcher.hpp"
+#include "doaslam/vo/rgbd_odometry.hpp"
+
+namespace doaslam::vo {
+
+int RgbdOdometry::Optimize(const Frame& frame, Tracked& tracked) const {
+  std::vector<PoseObservation> obs;
+  std::vector<std::size_t> kp_of_obs;
+  const auto& scales = extractor_.Scales();
+  for (std::size_t k = 0; k < frame.Size(); ++k) {
+    const int id = tracked.point_of_kp[k];
+    if (id < 0) continue;
+    const double s = scales[static_cast<std::size_t>(frame.octave[k])];
+    obs.push_back({map_.Points()[static_cast<std::size_t>(id)].p_in_world, frame.uv[k],
+                   frame.u_right[k], 1.0 / (s * s)});
+    kp_of_obs.push_back(k);
+  }
+  tracked.matched = static_cast<int>(obs.size());
+  if (static_cast<int>(obs.size()) < options_.min_pose_inliers) {
+    tracked.inliers = 0;
+    return 0;
+  }
+  const PoseOptimizationResult r =
+      OptimizePose(obs, tracked.cam_from_world, camera_, bf_, options_.pose);
+  tracked.cam_from_world = r.cam_from_world;
+  // outliers lose their match
+  for (std::size_t i = 0; i < obs.size(); ++i) {
+    if (!r.inlier[i]) tracked.point_of_kp[kp_of_obs[i]] = -1;
+  }
+  tracked.inliers = r.num_inliers;
+  return r.num_inliers;
+}
+
+bool RgbdOdometry::SolvePnp(const Frame& frame, const std::vector<std::pair<int, int>>& kp_point,
+                            Tracked& tracked) const {
+  // RANSAC consensus over (keypoint, map point) pairs, independent of any pose prediction
+  if (static_cast<int>(kp_point.size()) < options_.min_fallback_matches) return false;
+  std::vector<cv::Point3d> object;
+  std::vector<cv::Point2d> image;
+  for (const auto& [k, id] : kp_point) {
+    const Eigen::Vector3d& p = map_.Points()[static_cast<std::size_t>(id)].p_in_world;
+    object.emplace_back(p.x(), p.y(), p.z());
+    image.emplace_back(frame.uv[static_cast<std::size_t>(k)].x(),
+                       frame.uv[static_cast<std::size_t>(k)].y());
+  }
+  const cv::Mat K =
+      (cv::Mat_<double>(3, 3) << camera_.fx, 0, camera_.cx, 0, camera_.fy, camera_.cy, 0, 0, 1);
+  cv::Mat rvec;
+  cv::Mat tvec;
+  std::vector<int> inliers;
+  const bool solved = cv::solvePnPRansac(
+      object, image, K, cv::noArray(), rvec, tvec, false, options_.pnp_iterations,
+      static_cast<float>(options_.pnp_reprojection_px), 0.99, inliers, cv::SOLVEPNP_ITERATIVE);
+  if (!solved || static_cast<int>(inliers.size()) < options_.min_pose_inliers) return false;
+  cv::Mat R;
+  cv::Rodrigues(rvec, R);
+  Eigen::Matrix3d R_e;
+  Eigen::Vector3d t_e;
+  cv::cv2eigen(R, R_e);
+  cv::cv2eigen(tvec, t_e);
+  tracked.cam_from_world.setIdentity();
+  tracked.cam_from_world.linear() = R_e;
+  tracked.cam_from_world.translation() = t_e;
+  tracked.point_of_kp.assign(frame.Size(), -1);
+  for (int i : inliers) {
+    const auto& [k, id] = kp_point[static_cast<std::size_t>(i)];
+    tracked.point_of_kp[static_cast<std::size_t>(k)] = id;
+  }
+  return true;
+}
+
+bool RgbdOdometry::TrackMotionModel(const Frame& frame, Tracked& tracked) const {
+  tracked.cam_from_world = velocity_ * last_cam_from_world_;
+  const auto& scales = extractor_.Scales();
+  std::vector<ProjectedPoint> projected;
+  for (std::size_t k = 0; k < last_frame_.Size(); ++k) {
+    const int id = last_point_of_kp_[k];
+    if (id < 0) continue;
+    const MapPoint& p = map_.Points()[static_cast<std::size_t>(id)];
+    if (p.bad) continue;
+    const Eigen::Vector3d pc = tracked.cam_from_world * p.p_in_world;
+    if (pc.z() <= 0.0) continue;
+    const Eigen::Vector2d uv = camera_.Project(pc);
+    if (uv.x() < frame.min_u || uv.x() >= frame.max_u || uv.y() < frame.min_v ||
+        uv.y() >= frame.max_v) {
+      continue;
+    }
+    const int level = last_frame_.octave[k];
+    projected.push_back({id, uv, uv.x() - bf_ / pc.z(), level,
+                         options_.motion_radius_px * scales[static_cast<std::size_t>(level)],
+                         &p.descriptor});
+  }
+  // no ratio test for the motion model (ratio 1 never rejects), vo.md §1.4
+  const ProjectionMatchOptions match{
+      .max_distance = 100, .ratio = 1.0, .levels_below = 1, .levels_above = 1};
+  tracked.point_of_kp.assign(frame.Size(), -1);
+  int n = MatchByProjection(frame, projected, match, tracked.point_of_kp);
+  if (n < options_.min_motion_matches) {
+    for (auto& p : projected) p.radius_px *= 2.0;
+    tracked.point_of_kp.assign(frame.Size(), -1);
+    n = MatchByProjection(frame, projected, match, tracked.point_of_kp);
+  }
+  if (n < options_.min_motion_matches) return false;
+  // consensus before refinement: wrong matches cluster around the predicted positions and would
+  // otherwise pull the optimisation towards the prediction, which feeds back through the velocity
+  std::vector<std::pair<int, int>> kp_point;
+  for (std::size_t k = 0; k < frame.Size(); ++k) {
+    const int id = tracked.point_of_kp[k];
+    if (id >= 0) kp_point.emplace_back(static_cast<int>(k), id);
+  }
+  if (!SolvePnp(frame, kp_point, tracked)) return false;
+  return Optimize(frame, tracked) >= options_.min_pose_inliers;
+}
+
+bool RgbdOdometry::TrackKeyframeFallback(const Frame& frame, Tracked& tracked) const {
+  // descriptors of the last keyframe's points against the frame, then PnP RANSAC (vo.md §6)
+  const Keyframe& kf = map_.Keyframes().back();
+  std::vector<Descriptor> kf_desc;
+  std::vector<int> kf_point;
+  for (std::size_t k = 0; k < kf.frame.Size(); ++k) {
+    const int id = kf.point_of_kp[k];
+    if (id < 0 || map_.Points()[static_cast<std::size_t>(id)].bad) continue;
+    kf_desc.push_back(kf.frame.descriptors[k]);
+    kf_point.push_back(id);
+  }
+  const auto pairs = MatchByDescriptor(frame.descriptors, kf_desc, 0.8, 100);
+  if (static_cast<int>(pairs.size()) < options_.min_fallback_matches) return false;
+
+  std::vector<std::pair<int, int>> kp_point;
+  for (const auto& [q, t] : pairs) kp_point.emplace_back(q, kf_point[static_cast<std::size_t>(t)]);
+  if (!SolvePnp(frame, kp_point, tracked)) return false;
+  return Optimize(frame, tracked) >= options_.min_pose_inliers;
+}
+
+bool RgbdOdometry::TrackLocalMap(const Frame& frame, Tracked& tracked) {
+  const auto& scales = extractor_.Scales();
+  const double log_scale = std::log(options_.orb.scale_factor);
+  const int n_levels = options_.orb.num_levels;
+  const Eigen::Vector3d center = tracked.cam_from_world.inverse().translation();
+  std::vector<bool> already(map_.Points().size(), false);
+  for (int id : tracked.point_of_kp) {
+    if (id >= 0) already[static_cast<std::size_t>(id)] = true;
+  }
+
+  // frustum test of every local point (ORB-SLAM2 isInFrustum)
+  std::vector<ProjectedPoint> projected;
+  for (int id : map_.LocalPointIds()) {
+    MapPoint& p = map_.Points()[static_cast<std::size_t>(id)];
+    if (already[static_cast<std::size_t>(id)]) {
+      ++p.visible;
+      continue;
+    }
+    const Eigen::Vector3d pc = tracked.cam_from_world * p.p_in_world;
+    if (pc.z() <= 0.0) continue;
+    const Eigen::Vector2d uv = camera_.Project(pc);
+    if (uv.x() < frame.min_u || uv.x() >= frame.max_u || uv.y() < frame.min_v ||
+        uv.y() >= frame.max_v) {
+      continue;
+    }
+    const Eigen::Vector3d ray = p.p_in_world - center;
+    const double dist = ray.norm();
+    if (dist < 0.8 * p.min_distance_m || dist > 1.2 * p.max_distance_m) continue;
+    const double view_cos = ray.dot(p.normal) / dist;
+    if (view_cos < 0.5) continue;
+    const int level =
+        std::clamp(static_cast<int>(std::ceil(std::log(p.max_distance_m / dist) / log_scale)), 0,
+                   n_levels - 1);
+    ++p.visible;
+    const double r = (view_cos > 0.998 ? 2.5 : 4.0) * options_.local_radius_px;
+    projected.push_back({id, uv, uv.x() - bf_ / pc.z(), level,
+                         r * scales[static_cast<std::size_t>(level)], &p.descriptor});
+  }
+  const ProjectionMatchOptions match{
+      .max_distance = 100, .ratio = 0.8, .levels_below = 1, .levels_above = 0};
+  MatchByProjection(frame, projected, match, tracked.point_of_kp);
+  const int inliers = Optimize(frame, tracked);
+  for (int id : tracked.point_of_kp) {
+    if (id >= 0) ++map_.Points()[static_cast<std::size_t>(id)].found;
+  }
+  return inliers >= options_.min_local_inliers;
+}
+
+}  // namespace doaslam::vo

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+// A renderable MuJoCo 2.2.2 scene (MJCF text plus texture images) and its generation from a
+// scenario (rendering.md §3, §4, §7).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "doaslam/dataset/scenario.hpp"
+
+namespace doaslam::sim {
+
+/// Image that replaces the pixels of the model's texture `name` before upload (R, G, B order).
+struct SceneTexture {
+  std::string name;
+  cv::Mat rgb;  // CV_8UC3, resized to the texture's size
+};
+
+/// A mocap body moved by the caller; its geoms carry `instance_id` in the mask (0 = static).
+struct SceneBody {
+  std::string name;
+  int instance_id = 0;
+};
+
+struct SceneModel {
+  std::string mjcf;                    // MuJoCo 2.2.2 XML
+  std::vector<SceneTexture> textures;  // procedural images for the model's textures
+  std::vector<SceneBody> bodies;       // mocap bodies, in the order the caller poses them
+  std::string camera = "eye";          // camera at the origin of a mocap body, identity rotation
+};
+
+/// Room planes, clutter and robot bodies (robot i is body i, instance id i + 1) with seeded
+/// textures; the camera rides a mocap body of its own. Clip planes and extent are fixed
+/// (rendering.md §4): znear 0.05 m, zfar 50 m, extent 1.
+SceneModel BuildSceneModel(const dataset::Scenario& scenario);
+
+}  // namespace doaslam::sim

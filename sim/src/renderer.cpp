@@ -1,0 +1,249 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+#include "doaslam/sim/renderer.hpp"
+
+#include <GL/osmesa.h>
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <cstring>
+#include <mutex>
+#include <numbers>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+#include "doaslam/error.hpp"
+
+namespace doaslam::sim {
+
+namespace {
+
+// MuJoCo reports fatal errors through a callback that would otherwise exit the process
+[[noreturn]] void ThrowMujocoError(const char* msg) { throw Error(std::string("MuJoCo: ") + msg); }
+
+void InstallErrorHandler() {
+  static std::once_flag once;
+  std::call_once(once, [] { mju_user_error = ThrowMujocoError; });
+}
+
+struct OsMesaDeleter {
+  void operator()(OSMesaContext ctx) const { OSMesaDestroyContext(ctx); }
+};
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+
+// camera axes: optical (x right, y down, z forward) = MuJoCo (x right, y up, -z forward)
+// diag(1,-1,-1)
+const Eigen::Matrix3d kFlipYz = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+
+}  // namespace
+
+struct Renderer::Impl {
+  std::unique_ptr<std::remove_pointer_t<OSMesaContext>, OsMesaDeleter> gl;
+  std::vector<unsigned char> gl_buffer = std::vector<unsigned char>(64 * 64 * 4);
+  std::unique_ptr<mjModel, ModelDeleter> model;
+  std::unique_ptr<mjData, DataDeleter> data;
+  mjvScene scene;
+  mjvCamera camera;
+  mjvOption option;
+  mjrContext context;
+  bool scene_made = false, context_made = false;
+  mjrRect viewport{0, 0, 0, 0};
+  int camera_id = -1;
+  PinholeCamera intrinsics;
+  std::vector<int> mocap_of_body;       // SceneModel::bodies index -> mocap id
+  std::vector<int> instance_of_body;    // MuJoCo body id -> instance id
+  std::vector<unsigned char> rgb, seg;  // bottom-up readback buffers
+  std::vector<float> depth;
+
+  ~Impl() {
+    if (gl) OSMesaMakeCurrent(gl.get(), gl_buffer.data(), GL_UNSIGNED_BYTE, 64, 64);
+    if (context_made) mjr_freeContext(&context);
+    if (scene_made) mjv_freeScene(&scene);
+  }
+
+  void MakeCurrent() {
+    if (!OSMesaMakeCurrent(gl.get(), gl_buffer.data(), GL_UNSIGNED_BYTE, 64, 64)) {
+      throw Error("OSMesaMakeCurrent failed");
+    }
+  }
+
+  void UploadTextures(const SceneModel& s) {
+    mjModel* m = model.get();
+    for (const auto& t : s.textures) {
+      const int id = mj_name2id(m, mjOBJ_TEXTURE, t.name.c_str());
+      if (id < 0) throw InputError("scene has no texture '" + t.name + "'");
+      const int w = m->tex_width[id], h = m->tex_height[id];
+      cv::Mat sized;
+      cv::resize(t.rgb, sized, cv::Size(w, h), 0, 0, cv::INTER_AREA);
+      DOASLAM_ASSERT(sized.isContinuous() && sized.type() == CV_8UC3, "texture must be RGB8");
+      std::memcpy(m->tex_rgb + m->tex_adr[id], sized.data, static_cast<std::size_t>(w * h * 3));
+    }
+  }
+};
+
+Renderer::Renderer(const SceneModel& s) : impl_(std::make_unique<Impl>()) {
+  InstallErrorHandler();
+  Impl& r = *impl_;
+  // 1. GL context first (rendering.md §3)
+  r.gl.reset(OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr));
+  if (!r.gl) throw Error("OSMesaCreateContextExt failed: no offscreen GL context");
+  r.MakeCurrent();
+  // 2. model from an in-memory file, and state
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const int size = static_cast<int>(s.mjcf.size());
+  if (mj_makeEmptyFileVFS(vfs.get(), "scene.xml", size) != 0) throw Error("mjVFS is full");
+  const int file = mj_findFileVFS(vfs.get(), "scene.xml");
+  std::memcpy(vfs->filedata[file], s.mjcf.data(), s.mjcf.size());
+  char error[1000] = "";
+  r.model.reset(mj_loadXML("scene.xml", vfs.get(), error, sizeof(error)));
+  mj_deleteVFS(vfs.get());
+  if (!r.model) throw InputError(std::string("MJCF scene: ") + error);
+  mjModel* m = r.model.get();
+  r.data.reset(mj_makeData(m));
+  r.UploadTextures(s);
+  // bodies and camera
+  r.instance_of_body.assign(static_cast<std::size_t>(m->nbody), 0);
+  for (const auto& body : s.bodies) {
+    const int id = mj_name2id(m, mjOBJ_BODY, body.name.c_str());
+    if (id < 0 || m->body_mocapid[id] < 0) {
+      throw InputError("scene has no mocap body '" + body.name + "'");
+    }
+    r.mocap_of_body.push_back(m->body_mocapid[id]);
+    r.instance_of_body[static_cast<std::size_t>(id)] = body.instance_id;
+  }
+  r.camera_id = mj_name2id(m, mjOBJ_CAMERA, s.camera.c_str());
+  if (r.camera_id < 0) throw InputError("scene has no camera '" + s.camera + "'");
+  // 3. visualisation objects and the offscreen buffer
+  mjv_defaultScene(&r.scene);
+  mjv_defaultCamera(&r.camera);
+  mjv_defaultOption(&r.option);
+  mjr_defaultContext(&r.context);
+  mjv_makeScene(m, &r.scene, 2000);
+  r.scene_made = true;
+  mjr_makeContext(m, &r.context, mjFONTSCALE_100);
+  r.context_made = true;
+  mjr_setBuffer(mjFB_OFFSCREEN, &r.context);
+  if (r.context.currentBuffer != mjFB_OFFSCREEN) throw Error("no MuJoCo offscreen buffer");
+  // 4.-6. viewport, fixed camera, throughput flags
+  r.viewport = mjr_maxViewport(&r.context);
+  r.camera.type = mjCAMERA_FIXED;
+  r.camera.fixedcamid = r.camera_id;
+  r.scene.flags[mjRND_SHADOW] = 0;
+  r.scene.flags[mjRND_REFLECTION] = 0;
+  r.scene.flags[mjRND_SKYBOX] = 0;
+  const int W = r.viewport.width, H = r.viewport.height;
+  const double fy = 0.5 * H / std::tan(0.5 * m->cam_fovy[r.camera_id] * std::numbers::pi / 180.0);
+  r.intrinsics = {
+      .width = W, .height = H, .fx = fy, .fy = fy, .cx = 0.5 * (W - 1), .cy = 0.5 * (H - 1)};
+  r.rgb.resize(static_cast<std::size_t>(W * H * 3));
+  r.seg.resize(r.rgb.size());
+  r.depth.resize(static_cast<std::size_t>(W * H));
+}
+
+Renderer::~Renderer() = default;
+
+const PinholeCamera& Renderer::Intrinsics() const { return impl_->intrinsics; }
+
+void Renderer::SetBodyPose(std::size_t index, const Eigen::Isometry3d& world_from_body) {
+  DOASLAM_ASSERT(index < impl_->mocap_of_body.size(), "body index out of range");
+  mjData* d = impl_->data.get();
+  const int k = impl_->mocap_of_body[index];
+  const Eigen::Quaterniond q(world_from_body.linear());
+  const Eigen::Vector3d t = world_from_body.translation();
+  for (int i = 0; i < 3; ++i) d->mocap_pos[3 * k + i] = t[i];
+  d->mocap_quat[4 * k + 0] = q.w();
+  d->mocap_quat[4 * k + 1] = q.x();
+  d->mocap_quat[4 * k + 2] = q.y();
+  d->mocap_quat[4 * k + 3] = q.z();
+}
+
+void Renderer::SetCameraPose(const Eigen::Isometry3d& world_from_cam) {
+  const mjModel* m = impl_->model.get();
+  const int body = m->cam_bodyid[impl_->camera_id];
+  const int k = m->body_mocapid[body];
+  if (k < 0) throw InputError("SetCameraPose: the camera's body is not a mocap body");
+  Eigen::Isometry3d world_from_mj = world_from_cam;
+  world_from_mj.linear() = world_from_cam.linear() * kFlipYz;
+  mjData* d = impl_->data.get();
+  const Eigen::Quaterniond q(world_from_mj.linear());
+  for (int i = 0; i < 3; ++i) d->mocap_pos[3 * k + i] = world_from_mj.translation()[i];
+  d->mocap_quat[4 * k + 0] = q.w();
+  d->mocap_quat[4 * k + 1] = q.x();
+  d->mocap_quat[4 * k + 2] = q.y();
+  d->mocap_quat[4 * k + 3] = q.z();
+}
+
+void Renderer::Render(RenderedFrame* frame, bool with_mask) {
+  Impl& r = *impl_;
+  const mjModel* m = r.model.get();
+  mjData* d = r.data.get();
+  r.MakeCurrent();
+  // 7. kinematics of the mocap state, scene update, colour and depth pass
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  mj_camlight(m, d);
+  mjv_updateScene(m, d, &r.option, nullptr, &r.camera, mjCAT_ALL, &r.scene);
+  r.scene.flags[mjRND_SEGMENT] = 0;
+  r.scene.flags[mjRND_IDCOLOR] = 0;
+  mjr_render(r.viewport, &r.scene, &r.context);
+  mjr_readPixels(r.rgb.data(), r.depth.data(), r.viewport, &r.context);
+  const int W = r.viewport.width, H = r.viewport.height;
+  // depth buffer to planar metric depth (rendering.md §4)
+  const double n = m->vis.map.znear * m->stat.extent, f = m->vis.map.zfar * m->stat.extent;
+  frame->bgr.create(H, W, CV_8UC3);
+  frame->depth_m.create(H, W, CV_32FC1);
+  for (int row = 0; row < H; ++row) {
+    const auto src = static_cast<std::size_t>((H - 1 - row) * W);
+    auto* bgr = frame->bgr.ptr<cv::Vec3b>(row);
+    auto* z = frame->depth_m.ptr<float>(row);
+    for (int col = 0; col < W; ++col) {
+      const std::size_t i = src + static_cast<std::size_t>(col);
+      bgr[col] = {r.rgb[3 * i + 2], r.rgb[3 * i + 1], r.rgb[3 * i]};
+      const double buffer = r.depth[i];
+      z[col] = buffer >= 1.0 ? 0.0f : static_cast<float>(n / (1.0 - buffer * (1.0 - n / f)));
+    }
+  }
+  // the pose actually rendered (rendering.md §6)
+  Eigen::Matrix3d R_mj;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) R_mj(i, j) = d->cam_xmat[9 * r.camera_id + 3 * i + j];
+  }
+  frame->world_from_cam.linear() = R_mj * kFlipYz;
+  frame->world_from_cam.translation() =
+      Eigen::Vector3d(d->cam_xpos[3 * r.camera_id], d->cam_xpos[3 * r.camera_id + 1],
+                      d->cam_xpos[3 * r.camera_id + 2]);
+  if (!with_mask) return;
+  // segmentation pass: colour = segid + 1, segid indexes the scene's geoms
+  r.scene.flags[mjRND_SEGMENT] = 1;
+  r.scene.flags[mjRND_IDCOLOR] = 1;
+  mjr_render(r.viewport, &r.scene, &r.context);
+  mjr_readPixels(r.seg.data(), nullptr, r.viewport, &r.context);
+  std::vector<std::uint16_t> instance_of_segid(static_cast<std::size_t>(r.scene.ngeom) + 1, 0);
+  for (int g = 0; g < r.scene.ngeom; ++g) {
+    const mjvGeom& geom = r.scene.geoms[g];
+    if (geom.objtype != mjOBJ_GEOM || geom.segid < 0 || geom.segid >= r.scene.ngeom) continue;
+    const int body = m->geom_bodyid[geom.objid];
+    instance_of_segid[static_cast<std::size_t>(geom.segid) + 1] =
+        static_cast<std::uint16_t>(r.instance_of_body[static_cast<std::size_t>(body)]);
+  }
+  frame->instance_ids.create(H, W, CV_16UC1);
+  for (int row = 0; row < H; ++row) {
+    const auto src = static_cast<std::size_t>((H - 1 - row) * W);
+    auto* ids = frame->instance_ids.ptr<std::uint16_t>(row);
+    for (int col = 0; col < W; ++col) {
+      const std::size_t i = 3 * (src + static_cast<std::size_t>(col));
+      const std::size_t code =
+          r.seg[i] + (std::size_t{r.seg[i + 1]} << 8) + (std::size_t{r.seg[i + 2]} << 16);
+      ids[col] = code < instance_of_segid.size() ? instance_of_segid[code] : 0;
+    }
+  }
+}
+
+}  // namespace doaslam::sim

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+// simulate -> leaderboard end to end on a small scenario, and the leaderboard's cache.
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "support/cli_run.hpp"
+#include "support/temp_dir.hpp"
+
+namespace {
+
+using doaslam::testing::CliRun;
+using doaslam::testing::Contains;
+constexpr auto Doaslam = doaslam::testing::RunDoaslam;
+
+std::string Read(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(LeaderboardCli, SimulatedSequenceAllTablesReportAndCache) {
+  doaslam::testing::TempDir tmp;
+  const auto seq = tmp.Path() / "mo1";
+  const CliRun sim = Doaslam("simulate mo1 --duration 3 --width 320 --height 240 -o " + seq.string());
+  ASSERT_EQ(sim.exit_code, 0) << sim.output;
+  const auto report = tmp.Path() / "report";
+  const std::string cmd = "leaderboard " + seq.string() + " --methods vo,doaslam,vo+oracle -o " + report.string();
+  const CliRun first = Doaslam(cmd);
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  EXPECT_NE(first.output.find("| sequence | vo | doaslam | vo+oracle |"), std::string::npos) << first.output;
+  EXPECT_EQ(first.output.find("failed"), std::string::npos) << first.output;
+  EXPECT_EQ(first.output.find("nan"), std::string::npos) << first.output;
+
+  const std::string csv = Read(report / "leaderboard.csv");
+  EXPECT_NE(csv.find("mo1,vo,ok,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("mo1,doaslam,ok,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("mo1,vo+oracle,ok,"), std::string::npos) << csv;
+  const std::string html = Read(report / "report.html");
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+  EXPECT_NE(html.find("DOA weights (dprtf)"), std::string::npos);
+
+  // a second run reuses every cached run: the run folders are not rewritten
+  const auto info = report / "runs" / "mo1" / "doaslam" / "info.json";
+  const auto stamp = std::filesystem::last_write_time(info);
+  const CliRun second = Doaslam(cmd);
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  EXPECT_EQ(std::filesystem::last_write_time(info), stamp);
+  EXPECT_EQ(Read(report / "leaderboard.csv").substr(0, 200), csv.substr(0, 200));
+}
+
+TEST(LeaderboardCli, BadInputExitsWith2) {
+  doaslam::testing::TempDir tmp;
+  EXPECT_EQ(Doaslam("leaderboard " + tmp.Path().string() + " -o " + (tmp.Path() / "r").string()).exit_code, 2);
+  const CliRun bad = Doaslam("leaderboard ../shared/data/tum_fr1_xyz_120 --methods vo,orbslam -o " +
+                             (tmp.Path() / "r").string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("unknown method 'orbslam'"), std::string::npos) << bad.output;
+}
+
+}  // namespace

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+// `doaslam run --method vo` end to end on the TUM slice, and its input checks (exit code 2).
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "support/cli_run.hpp"
+#include "doaslam/dataset/calibration.hpp"
+#include "doaslam/dataset/trajectory_io.hpp"
+#include "support/temp_dir.hpp"
+
+namespace doaslam {
+namespace {
+
+using doaslam::testing::CliRun;
+using doaslam::testing::Contains;
+constexpr auto Doaslam = doaslam::testing::RunDoaslam;
+
+const std::filesystem::path kSlice = "../shared/data/tum_fr1_xyz_120";
+
+int CountLines(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) n += line.empty() ? 0 : 1;
+  return n;
+}
+
+// the slice's calibration with one field changed, as a calibration.yaml in `dir`
+std::filesystem::path CalibrationWith(const testing::TempDir& dir, double depth_scale, int width) {
+  std::string note;
+  dataset::Calibration calib = dataset::TumDefaultCalibration(kSlice, &note);
+  calib.depth_scale = depth_scale;
+  calib.camera.width = width;
+  const auto file = dir.Path() / "calibration.yaml";
+  dataset::WriteCalibration(file, calib);
+  return file;
+}
+
+TEST(RunCli, VoOnTheTumSliceWritesAPosePerFrameAndStats) {
+  testing::TempDir dir;
+  const auto traj = dir.Path() / "traj.txt";
+  const auto stats = dir.Path() / "stats.csv";
+  const CliRun run = Doaslam("run " + kSlice.string() + " --method vo -o " + traj.string() +
+                                " --stats " + stats.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(Contains(run.output, "lost 0")) << run.output;
+  EXPECT_EQ(dataset::ReadTumTrajectory(traj).size(), 114u);
+  EXPECT_EQ(CountLines(stats), 115);  // header + one line per frame
+}
+
+TEST(RunCli, UnknownMethodIsBadUsage) {
+  const CliRun run = Doaslam("run " + kSlice.string() + " --method orbslam");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(Contains(run.output, "--method")) << run.output;
+}
+
+TEST(RunCli, WrongDepthScaleExitsWith2AndNamesIt) {
+  testing::TempDir dir;
+  const auto calib = CalibrationWith(dir, 5.0, 640);  // depth 1000x too large
+  const CliRun run = Doaslam("run " + kSlice.string() + " --method vo --calibration " +
+                                calib.string() + " -o " + (dir.Path() / "t.txt").string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_TRUE(Contains(run.output, "depth_scale")) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.Path() / "t.txt"));
+}
+
+TEST(RunCli, ImageSizeDifferentFromCalibrationExitsWith2) {
+  testing::TempDir dir;
+  const auto calib = CalibrationWith(dir, 5000.0, 320);
+  const CliRun run = Doaslam("run " + kSlice.string() + " --method vo --calibration " +
+                                calib.string() + " -o " + (dir.Path() / "t.txt").string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_TRUE(Contains(run.output, "640x480")) << run.output;
+}
+
+TEST(RunCli, SequenceWithoutDepthExitsWith2) {
+  testing::TempDir dir;
+  const auto seq = dir.Path() / "fr1_nodepth";
+  std::filesystem::create_directories(seq);
+  std::filesystem::create_directory_symlink(std::filesystem::absolute(kSlice / "rgb"), seq / "rgb");
+  std::filesystem::copy_file(kSlice / "rgb.txt", seq / "rgb.txt");
+  std::ofstream(seq / "depth.txt") << "# timestamp filename\n";
+  const CliRun run =
+      Doaslam("run " + seq.string() + " --method vo -o " + (dir.Path() / "t.txt").string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_TRUE(Contains(run.output, "depth")) << run.output;
+}
+
+}  // namespace
+}  // namespace doaslam

@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+#include "doaslam/dataset/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include "doaslam/error.hpp"
+#include "support/temp_dir.hpp"
+
+namespace doaslam::dataset {
+namespace {
+
+using doaslam::testing::ExpectErrorContaining;
+using doaslam::testing::TempDir;
+
+constexpr const char* kScenario = R"(name: tiny
+duration_s: 2
+seed: 7
+room:
+  size_m: [6, 5, 3]
+  t60_s: 0.3
+  floor: {rgb: [0.5, 0.4, 0.3], texture: checker, tile_m: 0.5}
+clutter:
+  - {kind: box, position_m: [1, 1], size_m: [0.4, 0.4, 0.8], yaw_deg: 30}
+  - {kind: poster, wall: "y=Ly", position_m: [3, 1.5], size_m: [1, 0.6]}
+robots:
+  - name: a
+    model: agv
+    motion: {waypoints: [[0, 2, 2], [2, 3, 2]]}
+  - {name: b, sound: silent, motion: {path: {points: [[1, 3], [4, 3]], speed_mps: 0.5, loop: true}}}
+  - {name: c, model: box, motion: {random_walk: {start_m: [4, 4], seed: 3}}}
+rig:
+  camera_pitch_deg: 5
+  motion: {static: {position_m: [3, 0.8], yaw_deg: 90}}
+camera: {width: 160, height: 120, fx: 100, fy: 100, cx: 79.5, cy: 59.5, rate_hz: 10}
+audio: {ambient_db_spl: 25, sensor_noise: false}
+)";
+
+// replaces the first occurrence of `from` in kScenario
+std::string Edited(const std::string& from, const std::string& to) {
+  std::string text = kScenario;
+  const auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  return text.replace(pos, from.size(), to);
+}
+
+TEST(Scenario, ReadsEveryField) {
+  TempDir dir;
+  const Scenario s = ReadScenario(dir.Write("tiny.yaml", kScenario));
+  EXPECT_EQ(s.name, "tiny");
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.room.t60_s, 0.3);
+  EXPECT_EQ(s.room.floor.texture, TextureKind::kChecker);
+  ASSERT_EQ(s.clutter.size(), 2u);
+  EXPECT_EQ(s.clutter[1].kind, ClutterKind::kPoster);
+  ASSERT_EQ(s.robots.size(), 3u);
+  EXPECT_EQ(s.robots[0].model, RobotModel::kAgv);
+  EXPECT_EQ(s.robots[0].sound, SoundProfile::kLargeWheeled);
+  EXPECT_EQ(s.robots[1].sound, SoundProfile::kSilent);
+  EXPECT_EQ(s.robots[1].motion.kind, MotionKind::kPath);
+  EXPECT_TRUE(s.robots[1].motion.loop);
+  EXPECT_EQ(s.robots[2].motion.kind, MotionKind::kRandomWalk);
+  EXPECT_EQ(s.rig.motion.kind, MotionKind::kStatic);
+  EXPECT_EQ(s.camera.width, 160);
+  // fovy from fy: 2 atan(H / (2 fy)) (rendering.md §5)
+  EXPECT_NEAR(s.camera.fovy_deg, 2.0 * std::atan(0.6) * 180.0 / 3.14159265358979, 1e-9);
+  EXPECT_FALSE(s.audio.sensor_noise);
+  EXPECT_EQ(s.source_text, kScenario);
+}
+
+TEST(Scenario, DefaultsGive640x480At30Hz) {
+  const Scenario s = ParseScenario("rig: {motion: {static: {position_m: [3, 2]}}}\n", "x.yaml", {});
+  EXPECT_EQ(s.camera.width, 640);
+  EXPECT_EQ(s.camera.height, 480);
+  EXPECT_EQ(s.camera.rate_hz, 30.0);
+  EXPECT_EQ(s.audio.sample_rate_hz, 16000.0);
+}
+
+TEST(Scenario, UnknownKeyNamesFileLineAndKey) {
+  ExpectErrorContaining<InputError>(
+      [] { ParseScenario(Edited("  t60_s: 0.3", "  t60: 0.3"), "bad.yaml", {}); },
+      {"bad.yaml:6", "unknown key 't60'", "room"});
+  ExpectErrorContaining<InputError>(
+      [] { ParseScenario(Edited("camera_pitch_deg", "camera_pitch"), "bad.yaml", {}); },
+      {"bad.yaml:18", "camera_pitch"});
+  ExpectErrorContaining<InputError>(
+      [] { ParseScenario(Edited("speed_mps: 0.5", "sped_mps: 0.5"), "bad.yaml", {}); },
+      {"bad.yaml:15", "sped_mps"});
+}
+
+TEST(Scenario, BodiesOutsideTheRoomAreErrors) {
+  ExpectErrorContaining<InputError>(
+      [] { ParseScenario(Edited("[2, 3, 2]]", "[2, 6.5, 2]]"), "bad.yaml", {}); },
+      {"bad.yaml:14", "robots[0].motion", "point 1", "wall"});
+  ExpectErrorContaining<InputError>(
+      [] { ParseScenario(Edited("[3, 0.8]", "[3, 0.1]"), "bad.yaml", {}); },
+      {"bad.yaml:19", "rig.motion", "wall"});
+  ExpectErrorContaining<InputError>(
+      [] { ParseScenario(Edited("position_m: [1, 1]", "position_m: [7, 1]"), "bad.yaml", {}); },
+      {"bad.yaml:9", "clutter[0]", "wall"});
+  ExpectErrorContaining<InputError>(
+      [] {
+        ParseScenario(Edited("[3, 1.5], size_m: [1, 0.6]", "[3, 2.9], size_m: [1, 0.6]"),
+                      "bad.yaml", {});
+      },
+      {"bad.yaml:10", "poster"});
+}
+
+TEST(Scenario, TurnedShelfIsCheckedByItsCorners) {
+  const std::string rig = "rig: {motion: {static: {position_m: [3, 2]}}}\n";
+  const Scenario s = ParseScenario(
+      "clutter:\n  - {kind: shelf, position_m: [0.25, 2], size_m: [0.4, 1.2, 1.6]}\n" + rig,
+      "x.yaml", {});
+  ASSERT_EQ(s.clutter.size(), 1u);
+  EXPECT_EQ(s.clutter[0].kind, ClutterKind::kShelf);
+  ExpectErrorContaining<InputError>(
+      [&] {
+        ParseScenario("clutter:\n  - {kind: shelf, position_m: [0.25, 2], size_m: [0.4, 1.2, "
+                      "1.6], yaw_deg: 90}\n" + rig,
+                      "x.yaml", {});
+      },
+      {"x.yaml:2", "clutter[0]", "shelf through a wall"});
+}
+
+TEST(Scenario, ImpossibleCameraIsAnError) {
+  ExpectErrorContaining<InputError>(
+      [] { ParseScenario(Edited("fx: 100", "fx: 101"), "bad.yaml", {}); },
+      {"bad.yaml:20", "camera.fx", "square pixels"});
+  ExpectErrorContaining<InputError>(
+      [] { ParseScenario(Edited("cx: 79.5", "cx: 80"), "bad.yaml", {}); },
+      {"bad.yaml:20", "camera.cx", "79.5"});
+  ExpectErrorContaining<InputError>(
+      [] { ParseScenario(Edited("width: 160", "width: 0"), "bad.yaml", {}); },
+      {"bad.yaml:20", "camera.width"});
+}
+
+TEST(Scenario, MotionNeedsExactlyOneKind) {
+  ExpectErrorContaining<InputError>(
+      [] {
+        ParseScenario(Edited("{static: {position_m: [3, 0.8], yaw_deg: 90}}",
+                             "{static: {position_m: [3, 0.8]}, waypoints: [[0, 3, 1]]}"),
+                      "bad.yaml", {});
+      },
+      {"bad.yaml:19", "exactly one"});
+  ExpectErrorContaining<InputError>(
+      [] {
+        ParseScenario(Edited("[[0, 2, 2], [2, 3, 2]]", "[[0, 2, 2], [0, 3, 2]]"), "bad.yaml", {});
+      },
+      {"bad.yaml:14", "strictly increase"});
+}
+
+TEST(Scenario, EveryBuiltinParses) {
+  for (const auto& name : BuiltinScenarioNames()) {
+    SCOPED_TRACE(name);
+    const Scenario s = BuiltinScenario(name);
+    EXPECT_EQ(s.name, name);
+    EXPECT_EQ(s.source_name, "builtin:" + name);
+  }
+  EXPECT_GE(BuiltinScenario("crowded").robots.size(), 8u);
+  EXPECT_EQ(BuiltinScenario("sp1").robots.size(), 5u);
+  EXPECT_TRUE(BuiltinScenario("static").robots.empty());
+  for (const auto& r : BuiltinScenario("silent").robots) EXPECT_EQ(r.sound, SoundProfile::kSilent);
+  ExpectErrorContaining<InputError>([] { BuiltinScenario("sp9"); }, {"sp9", "sp1", "crowded"});
+}
+
+}  // namespace
+}  // namespace doaslam::dataset

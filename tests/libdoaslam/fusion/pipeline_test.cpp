@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+// The two-thread pipeline on a synthetic textured room with one sound source in free field.
+#include "doaslam/fusion/pipeline.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "doaslam/audio/array_geometry.hpp"
+#include "doaslam/error.hpp"
+#include "support/free_field_synth.hpp"
+#include "support/textured_room.hpp"
+
+namespace doaslam {
+namespace {
+
+const PinholeCamera kCam;  // 640x480, f = 525 px
+constexpr int kFrames = 45;           // 1.5 s at 30 Hz
+constexpr double kFs = 16000.0;
+constexpr double kSourceDeg = 20.0;   // left of the optical axis
+
+struct Fixture {
+  std::vector<test::RgbdImage> images;
+  AudioSignal audio;
+  Fixture() {
+    const test::TexturedRoom room;
+    for (int k = 0; k < kFrames; ++k) images.push_back(room.Render(kCam, test::SyntheticPath(k)));
+    const auto n = static_cast<Eigen::Index>(kFrames / 30.0 * kFs);
+    const test::SynthSource source{[](double) { return test::Deg(kSourceDeg); }, test::SteadyNoise(n, kFs, 0.0, 3)};
+    audio = {.sample_rate_hz = kFs, .samples = test::SynthesizeFreeField(AzureKinectArray(), {source}, kFs, 20.0, 4)};
+  }
+};
+
+const Fixture& Data() {
+  static const Fixture fixture;
+  return fixture;
+}
+
+struct MethodRun {
+  std::vector<PipelineFrame> frames;
+  std::size_t doa_frames = 0;
+  PipelineTimings timings;
+};
+
+MethodRun RunMethod(const std::string& method, const PipelineOptions& options = {}, bool with_audio = true,
+              bool with_oracle = true, int frames = kFrames) {
+  FusionPipeline pipeline(ParseMethod(method), kCam, AzureKinectCamFromArray(), AzureKinectArray(), options);
+  int next = 0;
+  MethodRun run;
+  run.timings = pipeline.Run(
+      with_audio ? &Data().audio : nullptr, 0.0, 1.0 / 30.0,
+      [&](RgbdInput& in) {
+        if (next >= frames) return false;
+        in.t_s = next / 30.0;
+        in.image = Data().images[static_cast<std::size_t>(next)].gray;
+        in.depth_m = Data().images[static_cast<std::size_t>(next)].depth_m;
+        if (with_oracle) {
+          in.oracle_mask = cv::Mat(kCam.height, kCam.width, CV_8UC1, cv::Scalar(0));
+          in.oracle_mask.colRange(0, 60).setTo(255);
+        }
+        ++next;
+        return true;
+      },
+      [&](const RgbdInput&, const PipelineFrame& f) { run.frames.push_back(f); },
+      [&](const DoaFrame&) { ++run.doa_frames; });
+  return run;
+}
+
+double PathError_m(const MethodRun& run) {
+  // poses relative to the first frame against the rendered path
+  double worst = 0.0;
+  const Eigen::Isometry3d first_est = run.frames.front().odometry.world_from_cam;
+  const Eigen::Isometry3d first_gt = test::SyntheticPath(0);
+  for (std::size_t k = 0; k < run.frames.size(); ++k) {
+    const Eigen::Vector3d est = (first_est.inverse() * run.frames[k].odometry.world_from_cam).translation();
+    const Eigen::Vector3d gt = (first_gt.inverse() * test::SyntheticPath(static_cast<int>(k))).translation();
+    worst = std::max(worst, (est - gt).norm());
+  }
+  return worst;
+}
+
+TEST(FusionPipeline, DoaslamMasksTheSourceDirectionAndTracks) {
+  const MethodRun run = RunMethod("doaslam");
+  ASSERT_EQ(run.frames.size(), static_cast<std::size_t>(kFrames));
+  // every STFT frame of the recording reaches the vision thread: (n - 256) / 128 + 1
+  EXPECT_EQ(run.doa_frames, static_cast<std::size_t>((Data().audio.NumFrames() - 256) / 128 + 1));
+  const int source_col = static_cast<int>(std::lround(kCam.cx - kCam.fx * std::tan(test::Deg(kSourceDeg))));
+  int covered = 0;
+  for (int k = 15; k < kFrames; ++k) {  // after 0.5 s of audio
+    const cv::Mat& mask = run.frames[static_cast<std::size_t>(k)].mask;
+    ASSERT_FALSE(mask.empty());
+    covered += mask.at<std::uint8_t>(kCam.height / 2, source_col) != 0;
+    EXPECT_LT(cv::countNonZero(mask), kCam.width * kCam.height / 2) << "frame " << k;
+    EXPECT_EQ(mask.at<std::uint8_t>(kCam.height / 2, kCam.width - 1), 0) << "the right side stays free";
+  }
+  EXPECT_GE(covered, 27);  // at least 90 % of the frames after warm-up
+  EXPECT_LT(PathError_m(run), 0.02);
+  EXPECT_GT(run.timings.doa_compute_s, 0.0);
+  EXPECT_NEAR(run.timings.audio_duration_s, 1.5, 1e-9);
+}
+
+TEST(FusionPipeline, FixedZonesHaveTheConfiguredWidth) {
+  PipelineOptions options;
+  options.fixed_half_width_deg = 5.0;
+  const MethodRun run = RunMethod("vo+doa", options);
+  const cv::Mat& mask = run.frames.back().mask;
+  const int lo = static_cast<int>(std::floor(kCam.cx - kCam.fx * std::tan(test::Deg(kSourceDeg + 5.0))));
+  const int hi = static_cast<int>(std::ceil(kCam.cx - kCam.fx * std::tan(test::Deg(kSourceDeg - 5.0))));
+  // the one zone at the peak (within one 5 deg grid step of the source) spans 10 deg of columns
+  const int width = cv::countNonZero(mask.row(0));
+  EXPECT_NEAR(width, hi - lo + 1, 8);
+}
+
+TEST(FusionPipeline, PlainVoAndOracleMasks) {
+  const MethodRun vo = RunMethod("vo", {}, /*with_audio=*/false);
+  EXPECT_TRUE(vo.frames.back().mask.empty());
+  EXPECT_EQ(vo.doa_frames, 0u);
+  EXPECT_LT(PathError_m(vo), 0.02);
+  const MethodRun oracle = RunMethod("vo+oracle", {}, false);
+  EXPECT_EQ(cv::countNonZero(oracle.frames.back().mask.row(0)), 60);
+}
+
+TEST(FusionPipeline, MissingInputsAreClearErrors) {
+  try {
+    RunMethod("doaslam", {}, /*with_audio=*/false);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs audio"), std::string::npos);
+  }
+  EXPECT_THROW(RunMethod("vo+oracle", {}, false, /*with_oracle=*/false), InputError);
+  EXPECT_THROW(FusionPipeline(ParseMethod("doaslam"), kCam, AzureKinectCamFromArray(), std::nullopt), InputError);
+}
+
+// Replaying at sensor rate cannot finish before the images' time span has passed.
+TEST(FusionPipeline, RealtimeReplayKeepsSensorRate) {
+  PipelineOptions options;
+  options.realtime = true;
+  const MethodRun run = RunMethod("doaslam", options, true, true, /*frames=*/15);
+  EXPECT_EQ(run.frames.size(), 15u);
+  EXPECT_GE(run.timings.wall_s, 14.0 / 30.0);
+  EXPECT_EQ(run.timings.images, 15u);
+}
+
+}  // namespace
+}  // namespace doaslam

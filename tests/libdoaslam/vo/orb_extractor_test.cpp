@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+#include "doaslam/vo/orb_extractor.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include <opencv2/imgproc.hpp>
+
+#include <gtest/gtest.h>
+
+#include "doaslam/error.hpp"
+#include "doaslam/vo/frame.hpp"
+#include "doaslam/vo/orb_matcher.hpp"
+
+namespace doaslam::vo {
+namespace {
+
+// deterministic blob texture, 640x480
+cv::Mat TestImage(int seed) {
+  cv::Mat img(480, 640, CV_8UC1, cv::Scalar(128));
+  std::mt19937 rng(static_cast<unsigned>(seed));
+  std::uniform_int_distribution<int> x(0, 639), y(0, 479), r(2, 14), g(0, 255);
+  for (int i = 0; i < 2500; ++i) {
+    cv::circle(img, {x(rng), y(rng)}, r(rng), cv::Scalar(g(rng)), cv::FILLED, cv::LINE_AA);
+  }
+  return img;
+}
+
+std::vector<Descriptor> Descriptors(const OrbFeatures& f) {
+  std::vector<Descriptor> d(f.keypoints.size());
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    std::memcpy(d[i].data(), f.descriptors.ptr(static_cast<int>(i)), 32);
+  }
+  return d;
+}
+
+TEST(OrbExtractor, ExtractsTheTargetCountSpreadOverTheImage) {
+  OrbExtractor extractor;
+  const OrbFeatures f = extractor.Extract(TestImage(1));
+  EXPECT_GE(f.keypoints.size(), 950u);
+  EXPECT_LE(f.keypoints.size(), 1000u);
+  EXPECT_EQ(f.descriptors.rows, static_cast<int>(f.keypoints.size()));
+  // at least 80 % of the 40 px cells hold a keypoint (vo.md §6: quadtree ~84 %)
+  std::vector<int> cells(16 * 12, 0);
+  for (const auto& kp : f.keypoints) {
+    cells[static_cast<std::size_t>(static_cast<int>(kp.pt.y / 40) * 16 +
+                                   static_cast<int>(kp.pt.x / 40))] = 1;
+  }
+  int covered = 0;
+  for (int c : cells) covered += c;
+  EXPECT_GE(covered, static_cast<int>(0.8 * 16 * 12));
+  int levels_used = 0;
+  std::vector<int> per_level(8, 0);
+  for (const auto& kp : f.keypoints) ++per_level[static_cast<std::size_t>(kp.octave)];
+  for (int n : per_level) levels_used += n > 0 ? 1 : 0;
+  EXPECT_EQ(levels_used, 8);
+}
+
+TEST(OrbExtractor, NoKeypointInsideTheExclusionMask) {
+  OrbExtractor extractor;
+  cv::Mat mask(480, 640, CV_8UC1, cv::Scalar(0));
+  cv::rectangle(mask, cv::Rect(200, 100, 240, 260), cv::Scalar(255), cv::FILLED);
+  cv::circle(mask, {80, 400}, 50, cv::Scalar(1), cv::FILLED);
+  const OrbFeatures f = extractor.Extract(TestImage(2), mask);
+  EXPECT_GE(f.keypoints.size(), 900u);  // the budget goes to the unmasked area
+  for (const auto& kp : f.keypoints) {
+    EXPECT_EQ(mask.at<uchar>(cvRound(kp.pt.y), cvRound(kp.pt.x)), 0) << kp.pt;
+  }
+}
+
+TEST(OrbExtractor, DescriptorsMatchAShiftedImageAtTheShift) {
+  OrbExtractor extractor;
+  const cv::Mat a = TestImage(3);
+  cv::Mat b;
+  const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, 7, 0, 1, -4);
+  cv::warpAffine(a, b, shift, a.size(), cv::INTER_NEAREST, cv::BORDER_REFLECT_101);
+  const OrbFeatures fa = extractor.Extract(a);
+  const OrbFeatures fb = extractor.Extract(b);
+  const auto pairs = MatchByDescriptor(Descriptors(fa), Descriptors(fb), 0.8, 64);
+  ASSERT_GE(pairs.size(), 300u);
+  // blobs repeat, so a few nearest descriptors belong to a look-alike elsewhere
+  int correct = 0;
+  for (const auto& [i, j] : pairs) {
+    const cv::Point2f d =
+        fb.keypoints[static_cast<std::size_t>(j)].pt - fa.keypoints[static_cast<std::size_t>(i)].pt;
+    correct += std::hypot(d.x - 7.f, d.y + 4.f) < 1.5f ? 1 : 0;
+  }
+  EXPECT_GE(correct, static_cast<int>(0.75 * static_cast<double>(pairs.size())));
+}
+
+TEST(OrbExtractor, DeterministicAndValidated) {
+  OrbExtractor extractor;
+  const OrbFeatures f1 = extractor.Extract(TestImage(4));
+  const OrbFeatures f2 = extractor.Extract(TestImage(4));
+  ASSERT_EQ(f1.keypoints.size(), f2.keypoints.size());
+  EXPECT_EQ(cv::norm(f1.descriptors, f2.descriptors, cv::NORM_HAMMING), 0.0);
+  EXPECT_THROW(OrbExtractor(OrbOptions{.num_levels = 0}), ConfigError);
+  EXPECT_THROW(extractor.Extract(cv::Mat(480, 640, CV_8UC3)), InputError);
+}
+
+}  // namespace
+}  // namespace doaslam::vo

@@ -1,0 +1,184 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+// Rendering checks V1-V5 of rendering.md §9 on tiny inline scenes, and the instance mask.
+#include "doaslam/sim/renderer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include <opencv2/imgproc.hpp>
+
+#include "doaslam/error.hpp"
+
+namespace doaslam::sim {
+namespace {
+
+// a 160 x 120 camera (fovy 60) on a mocap body, `geoms` in the world, one mocap body "thing"
+SceneModel TinyScene(const std::string& world, const std::string& thing) {
+  SceneModel scene;
+  scene.mjcf = R"(<mujoco>
+  <option><flag contact="disable"/></option>
+  <statistic extent="1" center="0 0 0"/>
+  <visual><global offwidth="160" offheight="120"/><quality offsamples="0"/>
+    <map znear="0.05" zfar="50"/></visual>
+  <worldbody>
+    <light directional="true" castshadow="false" dir="0 0 -1"/>
+)" + world + R"(
+    <body name="eye_body" mocap="true"><camera name="eye" fovy="60"/></body>
+    <body name="thing" mocap="true">)" +
+               thing + R"(</body>
+  </worldbody>
+</mujoco>)";
+  scene.bodies = {{"thing", 7}};
+  return scene;
+}
+
+// sphere centre from surface points by linear least squares: |p|^2 = 2 c.p + (r^2 - |c|^2)
+Eigen::Vector3d FitSphereCentre(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(points.size()), 4);
+  Eigen::VectorXd b(A.rows());
+  for (Eigen::Index i = 0; i < A.rows(); ++i) {
+    const auto& p = points[static_cast<std::size_t>(i)];
+    A.row(i) << 2 * p.x(), 2 * p.y(), 2 * p.z(), 1.0;
+    b(i) = p.squaredNorm();
+  }
+  return A.colPivHouseholderQr().solve(b).head<3>();
+}
+
+// back-projects every pixel with instance id `id` into the world through the rendered pose
+std::vector<Eigen::Vector3d> WorldPoints(const RenderedFrame& f, const PinholeCamera& K, int id) {
+  std::vector<Eigen::Vector3d> points;
+  for (int v = 0; v < f.depth_m.rows; ++v) {
+    for (int u = 0; u < f.depth_m.cols; ++u) {
+      if (f.instance_ids.at<std::uint16_t>(v, u) != id) continue;
+      points.push_back(f.world_from_cam * K.Unproject({u, v}, f.depth_m.at<float>(v, u)));
+    }
+  }
+  return points;
+}
+
+Eigen::Isometry3d Pose(const Eigen::Vector3d& t,
+                       const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity()) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = R;
+  pose.translation() = t;
+  return pose;
+}
+
+TEST(Renderer, IntrinsicsFollowFovy) {
+  Renderer renderer(TinyScene("", R"(<geom type="sphere" size="0.1"/>)"));
+  const PinholeCamera& K = renderer.Intrinsics();
+  EXPECT_EQ(K.width, 160);
+  EXPECT_EQ(K.height, 120);
+  EXPECT_NEAR(K.fy, 60.0 / std::tan(std::numbers::pi / 6.0), 1e-9);
+  EXPECT_EQ(K.fx, K.fy);
+  EXPECT_EQ(K.cx, 79.5);
+  EXPECT_EQ(K.cy, 59.5);
+}
+
+// V1: a wall perpendicular to the optical axis at 3 m has planar depth 3 m everywhere
+TEST(Renderer, PlaneDepthIsExactWithin1mm) {
+  Renderer renderer(TinyScene(R"(<geom type="box" pos="0 0 -3.5" size="20 20 0.5"/>)",
+                              R"(<geom type="sphere" size="0.01"/>)"));
+  // optical z along world -z: camera looking down at a floor whose top face is at z = -3
+  renderer.SetCameraPose(Pose({0, 0, 0}, Eigen::Vector3d(1, -1, -1).asDiagonal()));
+  renderer.SetBodyPose(0, Pose({50, 50, 50}));
+  RenderedFrame frame;
+  renderer.Render(&frame);
+  double worst = 0.0;
+  for (int v = 0; v < 120; ++v) {
+    for (int u = 0; u < 160; ++u)
+      worst = std::max(worst, std::abs(frame.depth_m.at<float>(v, u) - 3.0));
+  }
+  EXPECT_LT(worst, 1e-3);
+  EXPECT_EQ(cv::countNonZero(frame.instance_ids), 0);
+}
+
+// V2: a sphere of known centre back-projects onto its centre within 2 mm
+TEST(Renderer, SphereCentreBackProjectsWithin2mm) {
+  Renderer renderer(TinyScene("", R"(<geom type="sphere" size="0.25"/>)"));
+  const Eigen::Isometry3d world_from_cam = Pose({0.2, -0.1, 0.3});
+  const Eigen::Vector3d centre = world_from_cam * Eigen::Vector3d(0.35, -0.2, 2.1);
+  renderer.SetCameraPose(world_from_cam);
+  renderer.SetBodyPose(0, Pose(centre));
+  RenderedFrame frame;
+  renderer.Render(&frame);
+  const auto points = WorldPoints(frame, renderer.Intrinsics(), 7);
+  ASSERT_GT(points.size(), 200u);
+  EXPECT_LT((FitSphereCentre(points) - centre).norm(), 2e-3);
+  EXPECT_TRUE(frame.world_from_cam.isApprox(world_from_cam, 1e-9));
+}
+
+// V3: a static ball seen from two poses lands on the same world point; V5: "up" is above
+TEST(Renderer, StaticPointAgreesAcrossFramesWithin1cm) {
+  Renderer renderer(TinyScene("", R"(<geom type="sphere" size="0.15"/>)"));
+  const Eigen::Vector3d ball(1.0, 2.0, 0.8);
+  renderer.SetBodyPose(0, Pose(ball));
+  // cameras looking along world +y with y_cam = -z_world (upright), the second turned by 20 deg
+  Eigen::Matrix3d upright;
+  upright << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+  const Eigen::Matrix3d turned = Eigen::AngleAxisd(0.35, Eigen::Vector3d::UnitZ()) * upright;
+  std::vector<Eigen::Vector3d> centres;
+  for (const auto& pose : {Pose({1.1, -0.5, 0.5}, upright), Pose({1.9, 0.0, 0.6}, turned)}) {
+    renderer.SetCameraPose(pose);
+    RenderedFrame frame;
+    renderer.Render(&frame);
+    const auto points = WorldPoints(frame, renderer.Intrinsics(), 7);
+    ASSERT_GT(points.size(), 50u);
+    centres.push_back(FitSphereCentre(points));
+    // the ball is above both cameras, so it shows in the upper half of the image
+    cv::Moments m = cv::moments(frame.instance_ids > 0, true);
+    EXPECT_LT(m.m01 / m.m00, 60.0);
+  }
+  EXPECT_LT((centres[0] - centres[1]).norm(), 1e-2);
+  EXPECT_LT((centres[0] - ball).norm(), 1e-2);
+}
+
+// V4 and the mask: background has depth 0; mask pixels match the projected box
+TEST(Renderer, MaskMatchesProjectedBox) {
+  Renderer renderer(TinyScene("", R"(<geom type="box" size="0.3 0.2 0.25"/>)"));
+  const Eigen::Isometry3d box = Pose(
+      {0.1, 0.05, 2.5}, Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.3, 1, 0.2).normalized()).matrix());
+  renderer.SetCameraPose(Eigen::Isometry3d::Identity());
+  renderer.SetBodyPose(0, box);
+  RenderedFrame frame;
+  renderer.Render(&frame);
+  const PinholeCamera& K = renderer.Intrinsics();
+  std::vector<cv::Point2f> corners;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d c(i & 1 ? 0.3 : -0.3, i & 2 ? 0.2 : -0.2, i & 4 ? 0.25 : -0.25);
+    const Eigen::Vector2d uv = K.Project(box * c);
+    corners.push_back({static_cast<float>(uv.x()), static_cast<float>(uv.y())});
+  }
+  std::vector<cv::Point2f> hull;
+  cv::convexHull(corners, hull);
+  int agree = 0, disagree_inside = 0, total = 0;
+  for (int v = 0; v < 120; ++v) {
+    for (int u = 0; u < 160; ++u) {
+      const double d = cv::pointPolygonTest(
+          hull, cv::Point2f(static_cast<float>(u), static_cast<float>(v)), true);
+      const bool masked = frame.instance_ids.at<std::uint16_t>(v, u) == 7;
+      EXPECT_EQ(masked, frame.depth_m.at<float>(v, u) > 0.0f) << u << "," << v;
+      if (std::abs(d) < 1.0) continue;  // boundary pixels
+      ++total;
+      if (masked == (d > 0))
+        ++agree;
+      else
+        ++disagree_inside;
+    }
+  }
+  EXPECT_EQ(agree, total) << disagree_inside << " interior pixels disagree";
+  EXPECT_GT(cv::countNonZero(frame.instance_ids), 500);
+}
+
+TEST(Renderer, BadSceneIsAnInputError) {
+  SceneModel scene = TinyScene("<geom type=\"nosuch\"/>", "");
+  EXPECT_THROW(Renderer{scene}, InputError);
+  scene = TinyScene("", "<geom type=\"sphere\" size=\"0.1\"/>");
+  scene.camera = "missing";
+  EXPECT_THROW(Renderer{scene}, InputError);
+}
+
+}  // namespace
+}  // namespace doaslam::sim

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+// `doaslam simulate` as a user runs it: listing, overrides, exit codes, nothing written on errors.
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "support/cli_run.hpp"
+#include "support/temp_dir.hpp"
+
+namespace {
+
+using doaslam::testing::CliRun;
+using doaslam::testing::Contains;
+constexpr auto Doaslam = doaslam::testing::RunDoaslam;
+
+namespace fs = std::filesystem;
+using doaslam::testing::TempDir;
+
+constexpr const char* kScenario = R"(name: cli
+duration_s: 5
+robots:
+  - {model: cylinder, motion: {path: {points: [[2, 3], [4, 3]], speed_mps: 0.5}}}
+rig:
+  motion: {static: {position_m: [3, 1], yaw_deg: 90}}
+)";
+
+TEST(SimulateCli, ListsTheBuiltins) {
+  const CliRun run = Doaslam("simulate --list");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (const char* name : {"sp1", "sp5", "mo1", "mo4", "static", "silent", "crowded"}) {
+    EXPECT_TRUE(Contains(run.output, name)) << name;
+  }
+}
+
+TEST(SimulateCli, WritesAValidSequenceWithOverrides) {
+  TempDir dir;
+  const fs::path file = dir.Write("cli.yaml", kScenario);
+  const std::string out = (dir.Path() / "seq").string();
+  const std::string args = "simulate " + file.string() + " -o " + out +
+                           " --duration 0.3 --width 64 --height 48 --seed 4 --threads 2";
+  const CliRun run = Doaslam(args);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const CliRun info = Doaslam("info " + out);
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  EXPECT_TRUE(Contains(info.output, "64x48")) << info.output;
+  EXPECT_TRUE(Contains(info.output, "seed 4")) << info.output;
+  EXPECT_TRUE(Contains(info.output, "rgb frames    9")) << info.output;
+  std::ifstream copy(fs::path(out) / "scenario.yaml");
+  std::string first;
+  std::getline(copy, first);
+  EXPECT_EQ(first, "# doaslam simulate overrides: seed=4 duration_s=0.300000 width=64 height=48");
+  // an existing folder needs --force
+  const CliRun again = Doaslam(args + " --no-audio");
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_TRUE(Contains(again.output, "--force")) << again.output;
+  EXPECT_TRUE(fs::exists(fs::path(out) / "audio.wav"));
+  ASSERT_EQ(Doaslam(args + " --no-audio --force").exit_code, 0);
+  EXPECT_FALSE(fs::exists(fs::path(out) / "audio.wav"));
+}
+
+TEST(SimulateCli, BuiltinNameWinsOverAFolderOfThatName) {
+  TempDir dir;
+  fs::create_directory(dir.Path() / "static");
+  const std::string command = "cd " + dir.Path().string() + " && " + DOASLAM_BINARY +
+                              " simulate static -o seq --duration 0.1 --width 32 --height 24" +
+                              " --no-audio 2>&1";
+  EXPECT_EQ(std::system(command.c_str()), 0);
+  EXPECT_TRUE(fs::is_regular_file(dir.Path() / "seq" / "rgb.txt"));
+}
+
+TEST(SimulateCli, BadInputExitsWith2AndWritesNothing) {
+  TempDir dir;
+  std::string text = kScenario;
+  text.replace(text.find("speed_mps"), 9, "speed_mp");
+  const fs::path file = dir.Write("bad.yaml", text);
+  const fs::path out = dir.Path() / "seq";
+  CliRun run = Doaslam("simulate " + file.string() + " -o " + out.string());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(Contains(run.output, "bad.yaml:4")) << run.output;
+  EXPECT_TRUE(Contains(run.output, "unknown key 'speed_mp'")) << run.output;
+  run = Doaslam("simulate " + (dir.Path() / "missing.yaml").string() + " -o " + out.string());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(Contains(run.output, "missing.yaml")) << run.output;
+  run = Doaslam("simulate sp9 -o " + out.string());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(Contains(run.output, "unknown built-in scenario 'sp9'")) << run.output;
+  run = Doaslam("simulate sp1 -o " + out.string() + " --duration -1");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(Contains(run.output, "duration_s")) << run.output;
+  EXPECT_EQ(Doaslam("simulate sp1 -o " + out.string() + " --width 64").exit_code, 2);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.Path()), fs::directory_iterator()), 1);
+}
+
+}  // namespace

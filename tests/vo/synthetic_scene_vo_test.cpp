@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+// Closed loop on a rendered static scene: a known camera path in, ATE out; plus the exclusion
+// mask and determinism checks on the same scene.
+#include <cstdio>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <gtest/gtest.h>
+
+#include "doaslam/eval/trajectory_error.hpp"
+#include "doaslam/vo/rgbd_odometry.hpp"
+#include "support/textured_room.hpp"
+
+namespace doaslam::vo {
+namespace {
+
+constexpr int kFrames = 60;
+
+struct VoRun {
+  Trajectory truth;
+  Trajectory estimate;
+  std::vector<FrameResult> results;
+};
+
+// renders the path once per process; frames are shared by the tests below
+const std::vector<test::RgbdImage>& Frames() {
+  static const std::vector<test::RgbdImage> frames = [] {
+    const PinholeCamera cam;
+    const test::TexturedRoom room;
+    std::vector<test::RgbdImage> out;
+    for (int k = 0; k < kFrames; ++k) out.push_back(room.Render(cam, test::SyntheticPath(k)));
+    return out;
+  }();
+  return frames;
+}
+
+VoRun RunVo(const cv::Mat& exclusion_mask = cv::Mat(), const RgbdOdometryOptions& options = {}) {
+  cv::setNumThreads(1);
+  RgbdOdometry vo(PinholeCamera{}, options);
+  VoRun run;
+  for (int k = 0; k < kFrames; ++k) {
+    const double t_s = k / 30.0;
+    const auto& img = Frames()[static_cast<std::size_t>(k)];
+    const FrameResult r = vo.Track(img.gray, img.depth_m, t_s, exclusion_mask);
+    run.truth.push_back({t_s, test::SyntheticPath(k)});
+    run.estimate.push_back({t_s, r.world_from_cam});
+    run.results.push_back(r);
+  }
+  return run;
+}
+
+TEST(SyntheticSceneVo, AteBelowOneCentimetreWithoutLostFrames) {
+  const VoRun run = RunVo();
+  for (const auto& r : run.results) EXPECT_NE(r.state, TrackingState::kLost) << r.t_s;
+  const eval::AteResult ate = eval::ComputeAte(run.truth, run.estimate);
+  std::printf("synthetic room: ATE RMSE %.5f m over %d frames\n", ate.translation_m.rmse, kFrames);
+  EXPECT_LE(ate.translation_m.rmse, 0.01);
+}
+
+TEST(SyntheticSceneVo, WithLocalBaStillBelowOneCentimetre) {
+  const VoRun run = RunVo(cv::Mat(), RgbdOdometryOptions{.local_ba = true});
+  int keyframes = 0;
+  for (const auto& r : run.results) {
+    EXPECT_NE(r.state, TrackingState::kLost) << r.t_s;
+    keyframes += r.stats.keyframe ? 1 : 0;
+  }
+  EXPECT_GE(keyframes, 3);
+  const eval::AteResult ate = eval::ComputeAte(run.truth, run.estimate);
+  std::printf("synthetic room with local BA: ATE RMSE %.5f m\n", ate.translation_m.rmse);
+  EXPECT_LE(ate.translation_m.rmse, 0.01);
+}
+
+TEST(SyntheticSceneVo, TracksWithAnExclusionMaskAndKeepsNoFeatureInIt) {
+  cv::Mat mask(480, 640, CV_8UC1, cv::Scalar(0));
+  cv::rectangle(mask, cv::Rect(220, 140, 200, 200), cv::Scalar(255), cv::FILLED);
+  const VoRun run = RunVo(mask);
+  const eval::AteResult ate = eval::ComputeAte(run.truth, run.estimate);
+  EXPECT_LE(ate.translation_m.rmse, 0.015);
+  OrbExtractor extractor;
+  const OrbFeatures f = extractor.Extract(Frames()[0].gray, mask);
+  for (const auto& kp : f.keypoints) {
+    EXPECT_EQ(mask.at<uchar>(cvRound(kp.pt.y), cvRound(kp.pt.x)), 0) << kp.pt;
+  }
+}
+
+TEST(SyntheticSceneVo, DeterministicForOneThread) {
+  const VoRun a = RunVo();
+  const VoRun b = RunVo();
+  ASSERT_EQ(a.estimate.size(), b.estimate.size());
+  for (std::size_t i = 0; i < a.estimate.size(); ++i) {
+    EXPECT_TRUE(a.estimate[i].world_from_body.matrix() == b.estimate[i].world_from_body.matrix())
+        << "frame " << i;
+    EXPECT_EQ(a.results[i].stats.inliers, b.results[i].stats.inliers);
+  }
+}
+
+}  // namespace
+}  // namespace doaslam::vo
