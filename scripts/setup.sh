@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make pkg-config libeigen3-dev libopencv-dev libfftw3-dev libsndfile1-dev
   libsamplerate0-dev libmujoco-dev libosmesa6-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libceres-dev chromium)
+  libgtest-dev libgmock-dev libbenchmark-dev libceres-dev chromium python3)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -7,6 +7,9 @@ scripts/setup.sh
 jobs=$(nproc)
 ctest --test-dir build --output-on-failure -j "$jobs" "$@"
 
+# every benchmark once, so none of them rots
+scripts/bench.sh --smoke
+
 # the file-format parsers face untrusted input: run their tests (fuzz included) under sanitizers
 asan_dir=build-asan
 if [[ ! -f $asan_dir/CMakeCache.txt ]]; then
