@@ -30,16 +30,8 @@ void CheckInputs(const dataset::Sequence& seq) {
     throw InputError("sequence '" + seq.Dir().string() +
                      "' has no associated rgb/depth pairs (is depth.txt empty or missing?)");
   }
-  const PinholeCamera& cam = seq.GetCalibration().camera;
-  const cv::Mat rgb = seq.LoadRgb(0);
+  // image sizes against the calibration are checked by Sequence::Open
   const cv::Mat depth = seq.LoadDepth_m(0);
-  if (rgb.cols != cam.width || rgb.rows != cam.height || depth.size() != rgb.size()) {
-    throw InputError("sequence '" + seq.Dir().string() + "': images are " +
-                     std::to_string(rgb.cols) + "x" + std::to_string(rgb.rows) + " (depth " +
-                     std::to_string(depth.cols) + "x" + std::to_string(depth.rows) +
-                     ") but the calibration (" + seq.CalibrationSource() + ") says " +
-                     std::to_string(cam.width) + "x" + std::to_string(cam.height));
-  }
   std::vector<float> valid;
   for (int v = 0; v < depth.rows; v += 4) {
     for (int u = 0; u < depth.cols; u += 4) {

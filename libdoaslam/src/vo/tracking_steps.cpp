@@ -14,6 +14,26 @@
 
 namespace doaslam::vo {
 
+namespace {
+
+// pixel and virtual right coordinate u - bf/z (vo.md §1.3) of a map point seen from
+// cam_from_world; false when it is behind the camera or outside the frame's undistorted bounds
+bool ProjectToFrame(const PinholeCamera& camera, double bf, const Frame& frame,
+                    const Eigen::Isometry3d& cam_from_world, const Eigen::Vector3d& p_in_world,
+                    Eigen::Vector2d* uv, double* u_right) {
+  const Eigen::Vector3d p_in_cam = cam_from_world * p_in_world;
+  if (p_in_cam.z() <= 0.0) return false;
+  *uv = camera.Project(p_in_cam);
+  if (uv->x() < frame.min_u || uv->x() >= frame.max_u || uv->y() < frame.min_v ||
+      uv->y() >= frame.max_v) {
+    return false;
+  }
+  *u_right = uv->x() - bf / p_in_cam.z();
+  return true;
+}
+
+}  // namespace
+
 int RgbdOdometry::Optimize(const Frame& frame, Tracked& tracked) const {
   std::vector<PoseObservation> obs;
   std::vector<std::size_t> kp_of_obs;
@@ -89,15 +109,13 @@ bool RgbdOdometry::TrackMotionModel(const Frame& frame, Tracked& tracked) const 
     if (id < 0) continue;
     const MapPoint& p = map_.Points()[static_cast<std::size_t>(id)];
     if (p.bad) continue;
-    const Eigen::Vector3d pc = tracked.cam_from_world * p.p_in_world;
-    if (pc.z() <= 0.0) continue;
-    const Eigen::Vector2d uv = camera_.Project(pc);
-    if (uv.x() < frame.min_u || uv.x() >= frame.max_u || uv.y() < frame.min_v ||
-        uv.y() >= frame.max_v) {
+    Eigen::Vector2d uv;
+    double u_right = 0.0;
+    if (!ProjectToFrame(camera_, bf_, frame, tracked.cam_from_world, p.p_in_world, &uv, &u_right)) {
       continue;
     }
     const int level = last_frame_.octave[k];
-    projected.push_back({id, uv, uv.x() - bf_ / pc.z(), level,
+    projected.push_back({id, uv, u_right, level,
                          options_.motion_radius_px * scales[static_cast<std::size_t>(level)],
                          &p.descriptor});
   }
@@ -161,11 +179,9 @@ bool RgbdOdometry::TrackLocalMap(const Frame& frame, Tracked& tracked) {
       ++p.visible;
       continue;
     }
-    const Eigen::Vector3d pc = tracked.cam_from_world * p.p_in_world;
-    if (pc.z() <= 0.0) continue;
-    const Eigen::Vector2d uv = camera_.Project(pc);
-    if (uv.x() < frame.min_u || uv.x() >= frame.max_u || uv.y() < frame.min_v ||
-        uv.y() >= frame.max_v) {
+    Eigen::Vector2d uv;
+    double u_right = 0.0;
+    if (!ProjectToFrame(camera_, bf_, frame, tracked.cam_from_world, p.p_in_world, &uv, &u_right)) {
       continue;
     }
     const Eigen::Vector3d ray = p.p_in_world - center;
@@ -178,7 +194,7 @@ bool RgbdOdometry::TrackLocalMap(const Frame& frame, Tracked& tracked) {
                    n_levels - 1);
     ++p.visible;
     const double r = (view_cos > 0.998 ? 2.5 : 4.0) * options_.local_radius_px;
-    projected.push_back({id, uv, uv.x() - bf_ / pc.z(), level,
+    projected.push_back({id, uv, u_right, level,
                          r * scales[static_cast<std::size_t>(level)], &p.descriptor});
   }
   const ProjectionMatchOptions match{
