@@ -29,6 +29,7 @@ void CgmmOptions::Validate() const {
   DOASLAM_CHECK_OPTION(owner, smoothing, smoothing >= 0 && smoothing < 0.5);
   DOASLAM_CHECK_OPTION(owner, em_step, em_step > 0 && em_step <= 1);
   DOASLAM_CHECK_OPTION(owner, decay, decay >= 0 && decay <= 1);
+  DOASLAM_CHECK_OPTION(owner, share, share >= 0 && share < 1);
 }
 
 Cgmm::Cgmm(Eigen::MatrixXf template_re, Eigen::MatrixXf template_im, const CgmmOptions& options)
@@ -101,6 +102,11 @@ void Cgmm::Update(const DprtfFeatures& features) {
                  (1.0 + 2.0 * s);
     }
     weights_ = work_.matrix();
+  }
+  if (options_.share > 0) {
+    // fixed share (Herbster & Warmuth 1998): mix a fraction alpha of the uniform distribution in
+    const double floor = options_.share / static_cast<double>(weights_.size());
+    weights_ = (1.0 - options_.share) * weights_.array() + floor;
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "doaslam/error.hpp"
 
@@ -25,8 +26,15 @@ void PickPeaks(const Eigen::VectorXf& weights, const CandidateGrid& grid,
   for (int i = 0; i < num; ++i) {
     const float w = weights[i];
     if (!(w > options.min_weight)) continue;
-    if (!(w > weights[(i + num - 1) % num] && w > weights[(i + 1) % num])) continue;
-    const DoaPeak peak{.azimuth_rad = grid.azimuth_rad[i], .weight = w};
+    const float w_left = weights[(i + num - 1) % num], w_right = weights[(i + 1) % num];
+    if (!(w > w_left && w > w_right)) continue;
+    double azimuth_rad = grid.azimuth_rad[i];
+    if (options.refine) {
+      // the grid is uniform (CandidateGrid); a strict maximum makes the denominator negative
+      const double delta = 0.5 * (w_left - w_right) / (w_left - 2.0 * w + w_right);
+      azimuth_rad = WrapAngle_rad(azimuth_rad + delta * 2.0 * std::numbers::pi / num);
+    }
+    const DoaPeak peak{.azimuth_rad = azimuth_rad, .weight = w};
     const auto pos = std::find_if(peaks.begin(), peaks.end(),
                                   [&](const DoaPeak& p) { return p.weight < peak.weight; }) -
                      peaks.begin();

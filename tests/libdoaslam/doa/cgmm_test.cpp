@@ -3,6 +3,7 @@
 #include "doaslam/doa/cgmm.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 
@@ -60,6 +61,33 @@ INSTANTIATE_TEST_SUITE_P(BothRules, CgmmUpdateTest,
 
 // A feature with |c| > 0.5 is folded to 1 - |c| with the same phase (doa.md section 2.5), so
 // c = 0.8 e^{j phi} scores like 0.2 e^{j phi}.
+// Fixed share keeps every weight at alpha / I or more, so that after a long run on one candidate
+// the weights move to a newly observed one sooner than without it.
+TEST(Cgmm, FixedShareKeepsAFloorAndFollowsASwitchSooner) {
+  const Templates t;
+  const auto frames_to_switch = [&](double share) {
+    Cgmm cgmm(t.re, t.im, {.share = share});
+    for (int k = 0; k < 300; ++k) cgmm.Update(t.Of(2));
+    if (share > 0) {
+      EXPECT_GE(cgmm.Weights().minCoeff(), share / 12.0 - 1e-15);
+    } else {
+      EXPECT_LT(cgmm.Weights().minCoeff(), 1e-6);  // the entropy term's sparsity
+    }
+    for (int k = 1; k <= 300; ++k) {
+      cgmm.Update(t.Of(9));
+      Eigen::Index best = 0;
+      cgmm.Weights().maxCoeff(&best);
+      if (best == 9) return k;
+    }
+    return 301;
+  };
+  const int with_share = frames_to_switch(0.01);
+  const int without = frames_to_switch(0.0);
+  std::printf("frames to follow the switch: %d with share 0.01, %d without\n", with_share, without);
+  EXPECT_LT(with_share, without);
+  EXPECT_LE(with_share, 10);
+}
+
 TEST(Cgmm, FoldsFeaturesAboveOneHalf) {
   const Templates t;
   Cgmm loud(t.re, t.im, {}), quiet(t.re, t.im, {});

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -36,6 +37,10 @@ struct RoomCase {
   double snr_db;  // reverberant source power over sensor-noise power, per microphone
   std::vector<RoomSource> sources;
   double duration_s = 6.0;
+  Eigen::Vector3d room_m{6.0, 5.0, 3.0};   // shoebox size
+  Eigen::Vector3d array_m{2.5, 2.5, 1.2};  // array centre in the room; the array looks along +x
+  unsigned signal_seed = 17;               // of the source signals
+  unsigned noise_seed = 5;                 // of the sensor noise
 };
 
 // Speech-like sources taking turns: phrases of 0.8-2 s from one source at a time, separated by
@@ -68,16 +73,18 @@ std::vector<Eigen::VectorXf> SpeechLikeTurns(int num_sources, Eigen::Index num_s
   return s;
 }
 
-// Renders the sources in a 6 x 5 x 3 m room around an array at
-// (2.5, 2.5, 1.2) m looking along +x, adds white sensor noise at the case's SNR and localises.
+// Renders the sources in the case's room around its array, adds white sensor noise at the case's
+// SNR and localises.
 test::DoaScore LocaliseInRoom(const RoomCase& c) {
   sim::ShoeboxRoom room;
+  room.size_m = c.room_m;
   room.beta = sim::SabineBetaFromT60(room.size_m, c.t60_s, room.c_mps);
-  const Eigen::Vector3d array_m(2.5, 2.5, 1.2);
+  const Eigen::Vector3d array_m = c.array_m;
   const ArrayGeometry array = AzureKinectArray();
   const Trajectory world_from_array{{0.0, Eigen::Isometry3d(Eigen::Translation3d(array_m))}};
   const auto n = static_cast<Eigen::Index>(c.duration_s * kFs);
-  const auto signals = SpeechLikeTurns(static_cast<int>(c.sources.size()), n, kSilent_s, 17);
+  const auto signals =
+      SpeechLikeTurns(static_cast<int>(c.sources.size()), n, kSilent_s, c.signal_seed);
   std::vector<sim::SoundSource> emitters;
   std::vector<test::ScoredSource> truth;
   for (std::size_t k = 0; k < c.sources.size(); ++k) {
@@ -103,16 +110,24 @@ test::DoaScore LocaliseInRoom(const RoomCase& c) {
   }
   const double noise_rms =
       std::sqrt(power / static_cast<double>(on)) * std::pow(10.0, -c.snr_db / 20.0);
-  std::mt19937 rng(5);
+  std::mt19937 rng(c.noise_seed);
   std::normal_distribution<float> gauss(0.0f, static_cast<float>(noise_rms));
   for (Eigen::Index i = 0; i < x.size(); ++i) x.data()[i] += gauss(rng);
   DprtfLocalizer localizer(array, {}, {}, {}, {}, {});
-  const auto score = test::ScoreDoa(localizer.Process(x), truth, kScoreFrom_s, 10.0);
-  std::printf(
-      "T60 %.1f s, SNR %.0f dB, %zu source(s): detected %.1f %%, mean error %.2f deg, "
-      "false %.1f %% of frames\n",
-      c.t60_s, c.snr_db, c.sources.size(), 100.0 * score.DetectionRate(), score.MeanError_deg(),
-      100.0 * score.FalsePerFrame());
+  return test::ScoreDoa(localizer.Process(x), truth, kScoreFrom_s, 10.0);
+}
+
+void Print(const std::string& label, const test::DoaScore& score) {
+  std::printf("%s: detected %.1f %%, mean error %.2f deg, false %.1f %% of frames\n", label.c_str(),
+              100.0 * score.DetectionRate(), score.MeanError_deg(), 100.0 * score.FalsePerFrame());
+}
+
+test::DoaScore LocaliseAndPrint(const RoomCase& c) {
+  const auto score = LocaliseInRoom(c);
+  char label[64];
+  std::snprintf(label, sizeof label, "T60 %.1f s, SNR %.0f dB, %zu source(s)", c.t60_s, c.snr_db,
+                c.sources.size());
+  Print(label, score);
   return score;
 }
 
@@ -123,40 +138,80 @@ void ExpectGoals(const test::DoaScore& score) {
   EXPECT_LE(score.FalsePerFrame(), 0.05);
 }
 
-TEST(DprtfRoom, OneSourceT60_03_Snr20) { ExpectGoals(LocaliseInRoom({0.3, 20.0, {{40.0, 2.0}}})); }
+// The goals over rooms drawn at random in the goal conditions: 4-8 x 4-7 x 2.5-3.5 m, T60
+// 0.2-0.5 s, SNR 10-20 dB, the array anywhere 1 m or more from the walls at 0.8-1.4 m height,
+// one to three talkers taking turns at 1-3 m, 0.5 m or more from the walls and 30 deg or more
+// apart, at any azimuth (off the 5 deg grid). Scored over all scenes together.
+TEST(DprtfRoom, RandomRoomsMeetTheGoals) {
+  std::mt19937 rng(2027);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  test::DoaScore total;
+  double sum_error_deg = 0.0;
+  for (int k = 0; k < 36; ++k) {
+    RoomCase c{.t60_s = 0.2 + 0.3 * u(rng), .snr_db = 10.0 + 10.0 * u(rng), .sources = {}};
+    c.room_m = {4.0 + 4.0 * u(rng), 4.0 + 3.0 * u(rng), 2.5 + u(rng)};
+    c.array_m = {1.0 + (c.room_m.x() - 2.0) * u(rng), 1.0 + (c.room_m.y() - 2.0) * u(rng),
+                 0.8 + 0.6 * u(rng)};
+    c.signal_seed = 100 + static_cast<unsigned>(k);
+    c.noise_seed = 200 + static_cast<unsigned>(k);
+    while (c.sources.size() < static_cast<std::size_t>(1 + k % 3)) {
+      const RoomSource s{.azimuth_deg = -180.0 + 360.0 * u(rng), .range_m = 1.0 + 2.0 * u(rng)};
+      const Eigen::Vector3d p_m =
+          c.array_m + s.range_m * Eigen::Vector3d(std::cos(Deg(s.azimuth_deg)),
+                                                  std::sin(Deg(s.azimuth_deg)), 0.0);
+      bool apart = (p_m.array() >= 0.5).all() && (p_m.array() <= c.room_m.array() - 0.5).all();
+      for (const auto& o : c.sources) {
+        apart = apart && test::AngleError_deg(Deg(s.azimuth_deg), Deg(o.azimuth_deg)) >= 30.0;
+      }
+      if (apart) c.sources.push_back(s);
+    }
+    const auto score = LocaliseInRoom(c);
+    total.source_frames += score.source_frames;
+    total.detected += score.detected;
+    total.false_peaks += score.false_peaks;
+    total.frames += score.frames;
+    sum_error_deg += score.sum_error_deg;
+  }
+  total.sum_error_deg = sum_error_deg;
+  Print("36 random rooms", total);
+  ExpectGoals(total);
+}
 
-TEST(DprtfRoom, OneSourceT60_05_Snr10) { ExpectGoals(LocaliseInRoom({0.5, 10.0, {{20.0, 2.5}}})); }
+TEST(DprtfRoom, OneSourceT60_03_Snr20) {
+  ExpectGoals(LocaliseAndPrint({0.3, 20.0, {{40.0, 2.0}}}));
+}
 
-// A source 0.6 m in front of the x = 0 wall: its first-order image pulls the estimate; the 3 deg
-// goal is missed here (measured 4.3 deg on 2026-12-13), detection and false alarms meet theirs.
+TEST(DprtfRoom, OneSourceT60_05_Snr10) {
+  ExpectGoals(LocaliseAndPrint({0.5, 10.0, {{20.0, 2.5}}}));
+}
+
+// A source 0.6 m in front of the x = 0 wall: its first-order image, 10 deg away and delayed by
+// 3 ms, falls inside the direct-path frame of the CTF model and pulls the estimate (measured
+// 2.97 deg on 2026-12-13, at the goal; the tolerance leaves 0.25 deg for the rounding of other
+// SIMD widths).
 TEST(DprtfRoom, OneSourceNearAWallT60_05_Snr10) {
-  const auto score = LocaliseInRoom({0.5, 10.0, {{-150.0, 2.2}}});
+  const auto score = LocaliseAndPrint({0.5, 10.0, {{-150.0, 2.2}}});
   EXPECT_GE(score.DetectionRate(), 0.9);
-  EXPECT_LE(score.MeanError_deg(), 5.0);
+  EXPECT_LE(score.MeanError_deg(), 3.25);
   EXPECT_LE(score.FalsePerFrame(), 0.05);
 }
 
-// Two talkers taking turns: the weights need about 0.2 s to move to the new talker at each
-// change, so the 90 % detection goal is missed (measured 84.6 % on 2026-12-13); the error and
-// false-alarm goals hold.
+// Two talkers taking turns; the second sits 0.77 m from the y = 5 m wall.
 TEST(DprtfRoom, TwoSourcesT60_05_Snr10) {
-  const auto score = LocaliseInRoom({0.5, 10.0, {{60.0, 2.0}, {-70.0, 2.4}}});
-  EXPECT_GE(score.DetectionRate(), 0.8);
-  EXPECT_LE(score.MeanError_deg(), 3.0);
-  EXPECT_LE(score.FalsePerFrame(), 0.05);
+  ExpectGoals(LocaliseAndPrint({0.5, 10.0, {{60.0, 2.0}, {-70.0, 2.4}}}));
 }
 
 // Beyond the goal conditions: a longer reverberation time and a low SNR.
 TEST(DprtfRoom, TwoSourcesT60_06_Snr20) {
-  const auto score = LocaliseInRoom({0.6, 20.0, {{100.0, 1.5}, {-20.0, 2.0}}});
-  EXPECT_GE(score.DetectionRate(), 0.85);
+  const auto score = LocaliseAndPrint({0.6, 20.0, {{100.0, 1.5}, {-20.0, 2.0}}});
+  EXPECT_GE(score.DetectionRate(), 0.9);
   EXPECT_LE(score.MeanError_deg(), 2.0);
   EXPECT_LE(score.FalsePerFrame(), 0.05);
 }
 
 TEST(DprtfRoom, OneSourceT60_03_Snr5) {
-  const auto score = LocaliseInRoom({0.3, 5.0, {{-100.0, 2.0}}});
-  EXPECT_GE(score.DetectionRate(), 0.85);
+  const auto score = LocaliseAndPrint({0.3, 5.0, {{-100.0, 2.0}}});
+  EXPECT_GE(score.DetectionRate(), 0.9);
   EXPECT_LE(score.MeanError_deg(), 2.0);
   EXPECT_LE(score.FalsePerFrame(), 0.05);
 }

@@ -42,11 +42,36 @@ TEST(PickPeaks, CircularMaximaAboveThresholdStrongestFirst) {
   w[40] = 0.10f;
   w[41] = 0.10f;  // plateau: not strict, no peak
   std::vector<DoaPeak> peaks;
-  PickPeaks(w, grid, {}, peaks);
+  PickPeaks(w, grid, {.refine = false}, peaks);
   ASSERT_EQ(peaks.size(), 2u);
   EXPECT_NEAR(peaks[0].azimuth_rad, std::numbers::pi, 1e-12);
   EXPECT_FLOAT_EQ(static_cast<float>(peaks[0].weight), 0.30f);
   EXPECT_NEAR(peaks[1].azimuth_rad, grid.azimuth_rad[10], 1e-12);
+}
+
+// Quadratic interpolation puts a peak sampled from a parabola at its vertex, across the wrap at
+// +-180 deg too, and leaves a symmetric peak on its candidate.
+TEST(PickPeaks, RefinedPeakIsTheVertexOfTheParabolaThroughItsNeighbours) {
+  const CandidateGrid grid = MakeCandidateGrid(AzureKinectArray(), {});
+  const auto parabola = [&](double vertex_deg, double height) {
+    Eigen::VectorXf w = Eigen::VectorXf::Constant(72, 0.001f);
+    for (int i = 0; i < 72; ++i) {
+      const double d_deg = WrapAngle_rad(grid.azimuth_rad[i] - vertex_deg * kDeg) / kDeg;
+      if (std::abs(d_deg) < 8.0) w[i] = static_cast<float>(height * (1.0 - d_deg * d_deg / 100.0));
+    }
+    return w;
+  };
+  Eigen::VectorXf w = parabola(37.0, 0.2);
+  w += parabola(-178.0, 0.1) - Eigen::VectorXf::Constant(72, 0.001f);  // vertex 2 deg past +-180
+  std::vector<DoaPeak> peaks;
+  PickPeaks(w, grid, {}, peaks);
+  ASSERT_EQ(peaks.size(), 2u);
+  EXPECT_NEAR(peaks[0].azimuth_rad / kDeg, 37.0, 1e-4);
+  EXPECT_NEAR(peaks[0].weight, 0.2 * (1.0 - 4.0 / 100.0), 1e-6);  // the sample at 35 deg
+  EXPECT_NEAR(peaks[1].azimuth_rad / kDeg, -178.0, 1e-4);
+  PickPeaks(parabola(-40.0, 0.2), grid, {}, peaks);
+  ASSERT_EQ(peaks.size(), 1u);
+  EXPECT_NEAR(peaks[0].azimuth_rad / kDeg, -40.0, 1e-9);
 }
 
 // With more maxima than max_peaks the threshold becomes the next maximum's value (doa.md 5).

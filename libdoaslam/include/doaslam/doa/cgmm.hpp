@@ -21,12 +21,16 @@ CgmmUpdate ParseCgmmUpdate(const std::string& name);  // throws InputError for a
 struct CgmmOptions {
   double variance = 0.1;  // sigma^2 of every complex Gaussian component
   CgmmUpdate update = CgmmUpdate::kExponentiatedGradient;  // weight update rule
-  double step_size = 0.07;                                 // eta of the EG update
+  double step_size = 0.15;  // eta of the EG update (reference code 0.07; see docs/ALGORITHMS.md)
   double entropy_weight = 0.1;  // gamma, weight of the entropy (sparsity) term
   double max_gain = 100.0;      // cap of the EG multiplicative factor
   double smoothing = 0.02;      // s, circular neighbour smoothing after each EG update
   double em_step = 0.1;         // rho of the recursive-EM update
   double decay = 0.935;         // w <- decay w + (1 - decay) / I in frames without data
+  // alpha of the fixed-share mixing w <- (1 - alpha) w + alpha / I after every update (Herbster &
+  // Warmuth, Machine Learning 32(2), 1998): keeps every weight >= alpha / I so that a source that
+  // starts after another can take the weight within a few frames; 0 = the reference update
+  double share = 0.01;
 
   /// Throws ConfigError naming the field that breaks a constraint.
   void Validate() const;
