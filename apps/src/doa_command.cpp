@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) doaslam authors
-// `doaslam doa SEQ | --wav FILE.wav [--geometry GEOMETRY.yaml]`: online DOA over a recording.
+// `doaslam doa SEQ | --wav FILE.wav [--geometry GEOMETRY.yaml] [--sources speech|robots]`: online
+// DOA over a recording.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "doaslam/dataset/text_file.hpp"
 #include "doaslam/doa/make_localizer.hpp"
 #include "doaslam/error.hpp"
+#include "doaslam/fusion/pipeline.hpp"
 
 namespace doaslam::apps {
 
@@ -30,6 +32,7 @@ struct DoaArgs {
   std::string bins;
   std::string output = "doa.txt";
   std::string weights;
+  std::string sources = "speech";
 };
 
 // "LO:HI", 0-based inclusive STFT bins.
@@ -102,7 +105,11 @@ void RunDoa(const DoaArgs& args) {
   if (args.seq.empty() == args.wav.empty()) {
     throw InputError("give either a sequence folder SEQ or --wav FILE.wav");
   }
-  DoaOptions options;
+  if (args.sources != "speech" && args.sources != "robots") {
+    throw InputError("--sources '" + args.sources + "': expected speech or robots");
+  }
+  // robots: the bin-classification thresholds of `doaslam run` for stationary motor noise
+  DoaOptions options = args.sources == "robots" ? RobotNoiseDoaOptions() : DoaOptions{};
   options.method = ParseDoaMethod(args.method);
   if (!args.bins.empty()) ParseBins(args.bins, options.stft);
   const Recording rec = LoadRecording(args, options.stft.sample_rate_hz);
@@ -163,6 +170,9 @@ void RegisterDoaCommand(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "Detections: 'timestamp_s azimuth_deg weight' lines")
       ->capture_default_str();
   cmd->add_option("--weights", args->weights, "CSV of the full weight map per frame");
+  cmd->add_option("--sources", args->sources,
+                  "speech (talkers who pause) | robots (stationary motor noise, as doaslam run)")
+      ->capture_default_str();
   cmd->callback([args] { RunDoa(*args); });
 }
 

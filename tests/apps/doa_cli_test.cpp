@@ -2,7 +2,9 @@
 // Copyright (c) doaslam authors
 // `doaslam doa` as a user runs it: outputs of a synthetic recording, methods, and bad input.
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -81,6 +83,47 @@ TEST(DoaCli, WavAt16kAnd48kFindsTheTalker) {
     EXPECT_EQ(rows[1].substr(0, 9), "0.008000,");  // centre of the first 256-sample frame
     EXPECT_FALSE(std::filesystem::exists(out.string() + ".tmp"));
   }
+}
+
+// A source that never pauses (white noise at 60 deg from 0.5 s to 8 s, like a driving robot's
+// motor): with the speech thresholds the minimum statistics take it for noise once their 2.8 s
+// window has filled; --sources robots keeps it.
+TEST(DoaCli, RobotSourcesKeepAStationarySource) {
+  doaslam::testing::TempDir tmp;
+  constexpr double kFs = 16000.0;
+  const auto n = static_cast<Eigen::Index>(8.0 * kFs);
+  std::mt19937 rng(4);
+  std::normal_distribution<float> gauss;
+  Eigen::VectorXf s = Eigen::VectorXf::Zero(n);
+  for (Eigen::Index i = static_cast<Eigen::Index>(0.5 * kFs); i < n; ++i) s[i] = gauss(rng);
+  const double az = doaslam::test::Deg(60.0);
+  doaslam::AudioSignal audio{.sample_rate_hz = kFs};
+  audio.samples = 0.1f * doaslam::test::SynthesizeFreeField(
+                             doaslam::AzureKinectArray(), {{[az](double) { return az; }, s}}, kFs,
+                             20.0, 3);
+  const auto wav = tmp.Path() / "motor.wav";
+  doaslam::dataset::WriteWav(wav, audio);
+  const auto late_share = [&](const std::string& sources) {
+    const auto out = tmp.Path() / (sources + ".txt");
+    const CliRun run =
+        Doaslam("doa --wav " + wav.string() + " --sources " + sources + " -o " + out.string());
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    int near = 0;
+    for (const auto& line : Lines(out)) {
+      std::istringstream in(line);
+      double t_s = 0, az_deg = 0;
+      in >> t_s >> az_deg;
+      near += t_s >= 5.0 && std::abs(az_deg - 60.0) <= 5.0 ? 1 : 0;
+    }
+    return near / (3.0 * 125.0);  // frames from 5 s to 8 s
+  };
+  const double speech = late_share("speech"), robots = late_share("robots");
+  std::printf("frames 5-8 s with the source: speech %.2f, robots %.2f\n", speech, robots);
+  EXPECT_LE(speech, 0.1);
+  EXPECT_GE(robots, 0.9);
+  const CliRun run = Doaslam("doa --wav " + wav.string() + " --sources drones");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(Contains(run.output, "--sources 'drones': expected speech or robots")) << run.output;
 }
 
 TEST(DoaCli, BaselineMethodsAndBand) {
