@@ -2,7 +2,7 @@
 // Copyright (c) doaslam authors
 // `doaslam leaderboard SEQ...|SUITE_DIR --methods ... -o REPORT_DIR`: every method on every
 // sequence, scored, tabulated and reported. Runs are cached by sequence content, method and
-// version, so an interrupted or repeated leaderboard reuses finished runs.
+// executable, so an interrupted or repeated leaderboard reuses finished runs.
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
@@ -48,14 +48,30 @@ std::uint64_t Fnv(std::uint64_t h, std::string_view bytes) {
   return h;
 }
 
-// Content signature of a sequence: every file's path and size, and the bytes of its text files.
+// Bytes of the running executable, hashed once: a rebuilt doaslam (changed defaults or code)
+// never reuses the runs of another build of the same version.
+std::uint64_t ExecutableHash() {
+  static const std::uint64_t hash = [] {
+    std::ifstream in("/proc/self/exe", std::ios::binary);
+    std::uint64_t h = 1469598103934665603ull;
+    std::vector<char> buffer(1 << 20);
+    while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0) {
+      h = Fnv(h, std::string_view(buffer.data(), static_cast<std::size_t>(in.gcount())));
+    }
+    return h;
+  }();
+  return hash;
+}
+
+// Signature of a run: the executable, the method, and the sequence's content (every file's path
+// and size, and the bytes of its text files).
 std::string SequenceKey(const fs::path& dir, const std::string& method) {
   std::vector<fs::path> files;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     if (e.is_regular_file()) files.push_back(fs::relative(e.path(), dir));
   }
   std::sort(files.begin(), files.end());
-  std::uint64_t h = Fnv(1469598103934665603ull, std::string(kVersion) + "|" + method);
+  std::uint64_t h = Fnv(ExecutableHash(), std::string(kVersion) + "|" + method);
   for (const auto& f : files) {
     const auto size = fs::file_size(dir / f);
     h = Fnv(h, f.string() + "|" + std::to_string(size));
