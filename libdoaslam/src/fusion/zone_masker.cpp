@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 
 #include <opencv2/imgproc.hpp>
@@ -41,6 +42,8 @@ void DepthRefineOptions::Validate() const {
   constexpr const char* kOwner = "DepthRefineOptions";
   DOASLAM_CHECK_OPTION(kOwner, depth_tolerance_m, depth_tolerance_m > 0);
   DOASLAM_CHECK_OPTION(kOwner, depth_tolerance_ratio, depth_tolerance_ratio >= 0);
+  DOASLAM_CHECK_OPTION(kOwner, far_extent_m, far_extent_m >= 0);
+  DOASLAM_CHECK_OPTION(kOwner, band_scale, band_scale >= 1);
   DOASLAM_CHECK_OPTION(kOwner, dilate_px, dilate_px >= 0);
 }
 
@@ -102,8 +105,15 @@ ZoneMaskResult ZoneMasker::Compute(const std::vector<const DoaFrame*>& frames, c
   }
   result.mask = cv::Mat(cam.height, cam.width, CV_8UC1, cv::Scalar(0));
   for (std::size_t i = 0; i < result.zones.size(); ++i) {
-    const cv::Mat band = ZoneMask({result.zones[i]}, projector_, options_.mask);
-    result.mask |= surfaces[i] ? RefineWithDepth(band, *surfaces[i], depth_m) : band;
+    if (!surfaces[i]) {
+      result.mask |= ZoneMask({result.zones[i]}, projector_, options_.mask);
+      continue;
+    }
+    const SoundZone wide = Scaled(result.zones[i], options_.depth.band_scale);
+    const SoundZone capped{.center_rad = wide.center_rad,
+                           .low_rad = std::max(wide.low_rad, wide.center_rad - 0.5 * std::numbers::pi),
+                           .high_rad = std::min(wide.high_rad, wide.center_rad + 0.5 * std::numbers::pi)};
+    result.mask |= RefineWithDepth(ZoneMask({capped}, projector_, options_.mask), *surfaces[i], depth_m);
   }
   return result;
 }
@@ -126,9 +136,12 @@ void ZoneMasker::FitBands(std::vector<SoundZone>& zones) const {
 cv::Mat ZoneMasker::RefineWithDepth(const cv::Mat& band, const SourceSurface& surface, const cv::Mat& depth_m) const {
   const auto& opt = options_.depth;
   if (!band.at<std::uint8_t>(surface.pixel)) return band;
-  // the connected pixels of the band within the tolerance of the surface's depth
+  // the connected pixels of the band from the tolerance in front of the surface's depth to the
+  // source's body behind it
   const double tol = std::max(opt.depth_tolerance_m, opt.depth_tolerance_ratio * surface.depth_m);
-  cv::Mat within = (depth_m > surface.depth_m - tol) & (depth_m < surface.depth_m + tol) & band;
+  const double far = std::max(tol, opt.far_extent_m);
+  cv::Mat within = (depth_m > surface.depth_m - tol) & (depth_m < surface.depth_m + far) & band;
+  if (opt.drop_floor) within &= ~FloorBelow(surface, depth_m);
   cv::Mat labels;
   cv::connectedComponents(within, labels, 8, CV_32S);
   cv::Mat segment = labels == labels.at<int>(surface.pixel);
@@ -137,6 +150,27 @@ cv::Mat ZoneMasker::RefineWithDepth(const cv::Mat& band, const SourceSurface& su
     cv::dilate(segment, segment, cv::getStructuringElement(cv::MORPH_ELLIPSE, {k, k}));
   }
   return segment & band;
+}
+
+cv::Mat ZoneMasker::FloorBelow(const SourceSurface& surface, const cv::Mat& depth_m) const {
+  // camera points Y = z (v - cy) / fy (y down); a pixel is level when, to the pixel kFloorRows
+  // below it, its height changes less than its depth (a surface within 45 deg of level) and the
+  // depth changes by less than kStep_m (not across an occluding edge)
+  constexpr int kFloorRows = 3;
+  constexpr double kStep_m = 0.15;
+  const auto& cam = projector_.Camera();
+  cv::Mat height_m(depth_m.size(), CV_32F);
+  for (int v = 0; v < depth_m.rows; ++v) {
+    height_m.row(v) = depth_m.row(v) * ((v - cam.cy) / cam.fy);
+  }
+  cv::Mat floor(depth_m.size(), CV_8U, cv::Scalar(0));
+  const int rows = depth_m.rows - kFloorRows;
+  const cv::Rect top(0, 0, depth_m.cols, rows), below(0, kFloorRows, depth_m.cols, rows);
+  const cv::Mat dy = cv::abs(height_m(below) - height_m(top)), dz = cv::abs(depth_m(below) - depth_m(top));
+  const double seed_height_m = depth_m.at<float>(surface.pixel) * (surface.pixel.y - cam.cy) / cam.fy;
+  floor(top) = (dy < dz) & (dz < kStep_m) & (height_m(top) > seed_height_m) & (depth_m(top) > 0) &
+               (depth_m(below) > 0);
+  return floor;
 }
 
 }  // namespace doaslam

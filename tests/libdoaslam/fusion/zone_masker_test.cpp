@@ -82,5 +82,58 @@ TEST(ZoneMasker, DepthRefinementKeepsTheSourceSegmentOnly) {
             cv::countNonZero(band));
 }
 
+// A robot 1 m away whose top recedes to 1.6 m and whose face reaches past the zone's band: the
+// segment takes its body up to far_extent_m behind the face, and the band widened by band_scale
+// lets it reach the robot's far side; the wall 5 m away stays unmasked.
+TEST(ZoneMasker, DepthRefinementTakesTheRobotsTopAndTheSidePastTheZone) {
+  cv::Mat depth(240, 320, CV_32F, cv::Scalar(5.0f));
+  const cv::Rect face(40, 120, 160, 80), top(40, 90, 160, 30);
+  depth(face).setTo(1.0f);
+  for (int r = top.y; r < top.y + top.height; ++r) {
+    depth(cv::Rect(top.x, r, top.width, 1)).setTo(1.6f - 0.6f * static_cast<float>(r - top.y) / 29.0f);
+  }
+  ZoneMaskerOptions options{.zones = {.adaptive = false, .min_half_width_deg = 15.0}, .depth_refined = true};
+  options.depth.dilate_px = 0;
+  // band: columns 0-156, azimuth 20 +- atan(0.35 m / 1 m) = 0.7-39.3 deg (range-aware)
+  const DoaFrame frame = PeakAt(20.0);
+  const cv::Mat mask =
+      ZoneMasker(AzimuthProjector(kCam, AzureKinectCamFromArray()), Grid(), options).Compute({&frame}, depth).mask;
+  EXPECT_EQ(cv::countNonZero(mask(face)), face.area());
+  EXPECT_EQ(cv::countNonZero(mask(top)), top.area());
+  EXPECT_EQ(cv::countNonZero(mask), face.area() + top.area());
+  // the paper-like cut (the band itself, +-0.25 m of the face) misses the far top and the side
+  options.depth.far_extent_m = 0.0;
+  options.depth.band_scale = 1.0;
+  const cv::Mat tight =
+      ZoneMasker(AzimuthProjector(kCam, AzureKinectCamFromArray()), Grid(), options).Compute({&frame}, depth).mask;
+  EXPECT_LT(cv::countNonZero(tight(top)), top.area() / 2);
+  EXPECT_EQ(cv::countNonZero(tight(cv::Rect(160, 120, 40, 80))), 0);
+}
+
+// A robot standing on the floor 2 m away, the camera 0.6 m above the floor: the floor beside the
+// robot lies within the depth window of the robot's face, and drop_floor keeps it out of the
+// segment (the face's bottom rows, next to the floor, may go with it; the dilation restores them).
+TEST(ZoneMasker, DepthRefinementLeavesTheFloorBesideTheRobot) {
+  cv::Mat depth(240, 320, CV_32F, cv::Scalar(5.0f));
+  for (int v = 120; v < 240; ++v) {
+    depth.row(v).setTo(std::min(5.0f, static_cast<float>(0.6 * kCam.fy / (v - kCam.cy))));
+  }
+  const cv::Rect face(55, 130, 28, 65);  // bottom row 194: where the floor is 2 m away
+  depth(face).setTo(2.0f);
+  ZoneMaskerOptions options{.zones = {.adaptive = false, .min_half_width_deg = 15.0}, .depth_refined = true};
+  options.depth.dilate_px = 0;
+  const DoaFrame frame = PeakAt(20.0);
+  const cv::Rect beside(face.x + face.width, 176, 40, 19);  // floor at 1.8-2.7 m right of the robot
+  const auto masked = [&](bool drop_floor) {
+    options.depth.drop_floor = drop_floor;
+    return ZoneMasker(AzimuthProjector(kCam, AzureKinectCamFromArray()), Grid(), options).Compute({&frame}, depth).mask;
+  };
+  const cv::Mat with_floor = masked(false), without = masked(true);
+  EXPECT_EQ(cv::countNonZero(with_floor(beside)), beside.area());
+  EXPECT_EQ(cv::countNonZero(without(beside)), 0);
+  EXPECT_GE(cv::countNonZero(without(face)), face.area() - 3 * face.width);
+  EXPECT_EQ(cv::countNonZero(without(cv::Rect(0, 0, 320, 120))), 0);  // the wall above the horizon
+}
+
 }  // namespace
 }  // namespace doaslam

@@ -16,7 +16,12 @@ namespace doaslam {
 struct DepthRefineOptions {
   double depth_tolerance_m = 0.25;      // a segment keeps pixels within this of the surface depth
   double depth_tolerance_ratio = 0.08;  // ... or within this share of it, whichever is larger
-  int dilate_px = 6;                    // the segment is widened by this many pixels
+  double far_extent_m = 0.7;  // ... and up to this far behind it (the source's body: tops, sides)
+  double band_scale = 2.0;    // the zone is widened by this factor about its centre before the
+                              // cut (at most 90 deg each side): the segment, not the band, bounds it
+  bool drop_floor = true;     // leave out level surfaces lower than the seed (the floor the
+                              // source stands on) so that the segment does not run along it
+  int dilate_px = 6;          // the segment is widened by this many pixels
   void Validate() const;
 };
 
@@ -61,6 +66,8 @@ class ZoneMasker {
 
  private:
   cv::Mat RefineWithDepth(const cv::Mat& band, const SourceSurface& surface, const cv::Mat& depth_m) const;
+  // CV_8U, 255 where the surface is within 45 deg of level and lower than the seed (camera y)
+  cv::Mat FloorBelow(const SourceSurface& surface, const cv::Mat& depth_m) const;
   void FitBands(std::vector<SoundZone>& zones) const;
 
   AzimuthProjector projector_;
