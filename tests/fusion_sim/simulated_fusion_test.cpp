@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) doaslam authors
 // The fusion's claims on simulated sequences (issue 7): short runs of built-in scenarios, rendered
-// and synthesised inside the test, then `vo` and `doaslam` through the runner of `doaslam run`.
+// and synthesised inside the test, then `vo`, `doaslam` and `doaslam+depth` through the runner of
+// `doaslam run`.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 
 #include "doaslam/dataset/scenario.hpp"
 #include "doaslam/dataset/sequence.hpp"
+#include "doaslam/eval/trajectory_error.hpp"
 #include "doaslam/sim/sequence_generator.hpp"
 #include "method_runner.hpp"
 #include "support/temp_dir.hpp"
@@ -17,17 +20,19 @@ namespace {
 
 using testing::TempDir;
 
-// one whole pass of the AGV across the view (mo1) or along it (mo3); quarter-size images keep the
-// rendering and the odometry quick (zones, masks and the scores are ratios of the image)
+// one whole pass of the AGV across the view (mo1) or along it (mo3), at the suite's 640x480: at
+// 320x240 doaslam loses about half of mo1's frames and the ATE says little
 constexpr double kDuration_s = 10.0;
-constexpr int kWidth_px = 320, kHeight_px = 240;
+constexpr int kWidth_px = 640, kHeight_px = 480;
 
 struct Runs {
   apps::RunOutput vo;
   apps::RunOutput doaslam;
+  apps::RunOutput doaslam_depth;
+  Trajectory groundtruth;
 };
 
-// simulates the scenario at the test's length and size, then runs vo and doaslam on it
+// simulates the scenario at the test's length and size, then runs the three methods on it
 Runs RunScenario(const std::string& name) {
   TempDir dir;
   dataset::Scenario scenario = dataset::BuiltinScenario(name);
@@ -39,7 +44,13 @@ Runs RunScenario(const std::string& name) {
   sim::GenerateSequence(scenario, seq_dir, {.num_threads = 2});
   const auto seq = dataset::Sequence::Open(seq_dir);
   return {.vo = apps::RunOnSequence(seq, {.method = ParseMethod("vo")}),
-          .doaslam = apps::RunOnSequence(seq, {.method = ParseMethod("doaslam")})};
+          .doaslam = apps::RunOnSequence(seq, {.method = ParseMethod("doaslam")}),
+          .doaslam_depth = apps::RunOnSequence(seq, {.method = ParseMethod("doaslam+depth")}),
+          .groundtruth = *seq.GroundTruth()};
+}
+
+double Ate_m(const Runs& runs, const apps::RunOutput& out) {
+  return eval::ComputeAte(runs.groundtruth, out.trajectory).translation_m.rmse;
 }
 
 double InlierShareOnMoving(const apps::RunOutput& out) {
@@ -48,9 +59,10 @@ double InlierShareOnMoving(const apps::RunOutput& out) {
 
 class SimulatedFusionTest : public ::testing::TestWithParam<std::string> {};
 
-// Both claims of issue 7 on one simulation (ctest runs every case in its own process):
+// The claims of issue 7 on one simulation (ctest runs every case in its own process):
 // - the zones cover >= 80 % of the pixels of sounding robots (summed over the images);
-// - the share of VO inlier features on moving objects with doaslam is <= 1/4 of vo's.
+// - the share of VO inlier features on moving objects with doaslam is <= 1/4 of vo's;
+// - doaslam+depth's ATE is at most a third of vo's (the paper's headline ratio).
 TEST_P(SimulatedFusionTest, ZonesCoverSoundingRobotsAndCutTheirInliersToAQuarter) {
   const Runs runs = RunScenario(GetParam());
   ASSERT_TRUE(runs.doaslam.zones.has_value());
@@ -64,6 +76,12 @@ TEST_P(SimulatedFusionTest, ZonesCoverSoundingRobotsAndCutTheirInliersToAQuarter
   // the claim is only meaningful when the robots do reach plain VO's inliers
   ASSERT_GT(vo_share, 0.02) << "the robots hardly reach vo's inliers";
   EXPECT_LE(doaslam_share, 0.25 * vo_share) << "vo " << vo_share << ", doaslam " << doaslam_share;
+
+  // the robot drags plain VO; the depth-refined zones remove it and keep the background
+  const double vo_ate_m = Ate_m(runs, runs.vo), depth_ate_m = Ate_m(runs, runs.doaslam_depth);
+  std::printf("ATE RMSE: vo %.4f m, doaslam %.4f m, doaslam+depth %.4f m\n", vo_ate_m,
+              Ate_m(runs, runs.doaslam), depth_ate_m);
+  EXPECT_LE(depth_ate_m, vo_ate_m / 3.0);
 }
 
 // The sp scenarios are left out: their five Spark-T robots sound at once and the localiser finds
