@@ -152,8 +152,8 @@ json MeasureDoa(const dataset::Sequence& seq, const PipelineOptions& pipeline) {
 
 struct MethodRun {
   RunOutput out;
-  double thread_cpu_s = 0.0;   // CPU time of this (the vision) thread, image decoding included
-  double process_cpu_s = 0.0;  // CPU time of all threads
+  double thread_cpu_s = 0.0;   // CPU time of this (the vision) thread
+  double process_cpu_s = 0.0;  // CPU time of all threads (audio, vision, image decoding)
 };
 
 MethodRun RunMethod(const dataset::Sequence& seq, const std::string& method) {
@@ -169,7 +169,8 @@ MethodRun RunMethod(const dataset::Sequence& seq, const std::string& method) {
   return run;
 }
 
-// method `vo` on one thread: odometry time only, and the whole run with image decoding
+// method `vo`: odometry time only (one thread), and the whole run with the images decoded one
+// ahead on a second thread; its CPU time is that of both
 json MeasureVo(const dataset::Sequence& seq) {
   const MethodRun run = RunMethod(seq, "vo");
   const RunOutput& out = run.out;
@@ -186,18 +187,18 @@ json MeasureVo(const dataset::Sequence& seq) {
           {"median_frame_ms", ms[ms.size() / 2]},
           {"wall_s", t.wall_s},
           {"frames_per_s_with_decoding", Ratio(frames, t.wall_s)},
-          {"cpu_s", run.thread_cpu_s},
-          {"frames_per_s_with_decoding_cpu", Ratio(frames, run.thread_cpu_s)}};
+          {"cpu_s", run.process_cpu_s},
+          {"frames_per_s_with_decoding_cpu", Ratio(frames, run.process_cpu_s)}};
 }
 
-// the doaslam pipeline: audio thread (DOA) and vision thread (masks, odometry, image decoding)
+// the doaslam pipeline: audio thread (DOA), vision thread (masks, odometry) and image decoding
 json MeasurePipeline(const dataset::Sequence& seq, double camera_rate_hz) {
   const MethodRun run = RunMethod(seq, "doaslam");
   const auto& t = run.out.timings;
   const auto frames = static_cast<double>(t.images);
   const double fps = Ratio(frames, t.wall_s);
   return {{"method", "doaslam"},
-          {"threads", 2},
+          {"threads", 3},
           {"frames", t.images},
           {"wall_s", t.wall_s},
           {"frames_per_s", fps},
@@ -265,14 +266,14 @@ void PrintTable(const json& r) {
   rows.emplace_back("VO (vo), 1 thread, odometry only",
                     Fmt("%.1f frames/s", v["frames_per_s"]) +
                         Fmt(" (median %.2f ms/frame)", v["median_frame_ms"]));
-  rows.emplace_back("VO (vo), 1 thread, with image decoding",
+  rows.emplace_back("VO (vo), with image decoding on a 2nd thread",
                     Fmt("%.1f frames/s", v["frames_per_s_with_decoding"]) +
                         Fmt("; %.1f in CPU time", v["frames_per_s_with_decoding_cpu"]));
   if (const json& p = r["pipeline"]; !p.is_null()) {
     rows.emplace_back("doaslam vision thread per image",
                       Fmt("%.2f ms odometry + ", p["odometry_ms_per_frame"]) +
                           Fmt("%.2f ms masking", p["mask_ms_per_frame"]));
-    rows.emplace_back("full pipeline (doaslam), 2 threads",
+    rows.emplace_back("full pipeline (doaslam), 3 threads",
                       Fmt("%.1f frames/s", p["frames_per_s"]) +
                           Fmt(" (%.2fx real time), ", p["times_real_time"]) +
                           Fmt("DOA at %.1f Hz, ", p["doa_output_rate_hz"]) +
@@ -281,7 +282,7 @@ void PrintTable(const json& r) {
         "full pipeline, vision thread CPU time",
         Fmt("%.2f s", p["vision_thread_cpu_s"]) +
             Fmt(" (%.1f frames/s with a core to itself); ", p["frames_per_s_vision_cpu"]) +
-            Fmt("both threads %.2f s", p["process_cpu_s"]));
+            Fmt("all threads %.2f s", p["process_cpu_s"]));
   }
   rows.emplace_back("peak resident memory", Fmt("%.0f MiB", r["memory"]["peak_rss_mib"]));
   std::size_t width = 0;

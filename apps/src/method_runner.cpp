@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <set>
 
 #include <opencv2/imgproc.hpp>
@@ -110,23 +111,36 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
   }
   std::vector<Eigen::VectorXf> weight_columns;
   const std::size_t sample_index = frames.size() / 2;
+  // image k with the instance ids of its mask, decoded on another thread while the image before
+  // it is tracked (a one-image look-ahead): PNG decoding then overlaps the odometry
+  struct Decoded {
+    RgbdInput in;
+    cv::Mat ids;  // instance ids (CV_16U), when the sequence has masks
+  };
+  const auto decode = [&seq, &frames, has_masks, oracle = method.mask == MaskSource::kOracle](std::size_t k) {
+    Decoded d;
+    d.in.t_s = frames[k].rgb_t_s;
+    d.in.image = seq.LoadRgb(k);
+    d.in.depth_m = seq.LoadDepth_m(k);
+    if (has_masks) {
+      d.ids = seq.LoadMaskNear(d.in.t_s);
+      if (d.ids.empty() && oracle) {
+        throw InputError("no ground-truth mask for the image at t = " + std::to_string(d.in.t_s));
+      }
+      if (!d.ids.empty() && oracle) d.in.oracle_mask = d.ids != 0;
+    }
+    return d;
+  };
   std::size_t next = 0;
-  cv::Mat ids;  // instance ids of the current image (CV_16U), when the sequence has masks
+  std::future<Decoded> ahead;
+  if (!frames.empty()) ahead = std::async(std::launch::async, decode, 0);
+  cv::Mat ids;  // instance ids of the current image
   const auto next_image = [&](RgbdInput& in) {
         if (next >= frames.size()) return false;
-        in.t_s = frames[next].rgb_t_s;
-        in.image = seq.LoadRgb(next);
-        in.depth_m = seq.LoadDepth_m(next);
-        in.oracle_mask.release();
-        ids.release();
-        if (has_masks) {
-          ids = seq.LoadMaskNear(in.t_s);
-          if (ids.empty() && method.mask == MaskSource::kOracle) {
-            throw InputError("no ground-truth mask for the image at t = " + std::to_string(in.t_s));
-          }
-          if (!ids.empty() && method.mask == MaskSource::kOracle) in.oracle_mask = ids != 0;
-        }
-        ++next;
+        Decoded d = ahead.get();
+        if (++next < frames.size()) ahead = std::async(std::launch::async, decode, next);
+        in = std::move(d.in);
+        ids = std::move(d.ids);
         return true;
       };
   const auto on_frame = [&](const RgbdInput& in, const PipelineFrame& f) {

@@ -49,7 +49,7 @@ TEST(BenchCli, SyntheticSequenceReportsDataDerivedRatesAndPositiveTimings) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_TRUE(Contains(run.output, "DOA dprtf (63 bins, 7 mics), 1 thread: output rate"))
       << run.output;
-  EXPECT_TRUE(Contains(run.output, "full pipeline (doaslam), 2 threads")) << run.output;
+  EXPECT_TRUE(Contains(run.output, "full pipeline (doaslam), 3 threads")) << run.output;
   const json r = ReadJson(out);
 
   EXPECT_EQ(r["sequence"]["images"], 48);
@@ -82,7 +82,7 @@ TEST(BenchCli, SyntheticSequenceReportsDataDerivedRatesAndPositiveTimings) {
   // the pipeline's audio thread sees the same recording: the same DOA frames
   const json& p = r["pipeline"];
   EXPECT_EQ(p["method"], "doaslam");
-  EXPECT_EQ(p["threads"], 2);
+  EXPECT_EQ(p["threads"], 3);  // audio, vision, image decoding
   EXPECT_EQ(p["frames"], 48);
   EXPECT_EQ(p["doa_frames"], 199);
   EXPECT_NEAR(p["doa_output_rate_hz"].get<double>(), 199.0 / 1.6, 1e-9);
