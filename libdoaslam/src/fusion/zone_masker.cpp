@@ -38,6 +38,25 @@ double BandFraction(const std::vector<SoundZone>& zones, const AzimuthProjector&
 
 }  // namespace
 
+LevelSurfaces LevelSurfaces::Of(const cv::Mat& depth_m, const PinholeCamera& cam) {
+  // camera points Y = z (v - cy) / fy (y down); a pixel is level when, to the pixel kRows below
+  // it, its height changes less than its depth (a surface within 45 deg of level) and the depth
+  // changes by less than kStep_m (not across an occluding edge)
+  constexpr int kRows = 3;
+  constexpr double kStep_m = 0.15;
+  LevelSurfaces s{.level = cv::Mat(depth_m.size(), CV_8U, cv::Scalar(0)),
+                  .height_m = cv::Mat(depth_m.size(), CV_32F)};
+  for (int v = 0; v < depth_m.rows; ++v) {
+    s.height_m.row(v) = depth_m.row(v) * ((v - cam.cy) / cam.fy);
+  }
+  const int rows = depth_m.rows - kRows;
+  const cv::Rect top(0, 0, depth_m.cols, rows), below(0, kRows, depth_m.cols, rows);
+  const cv::Mat dy = cv::abs(s.height_m(below) - s.height_m(top));
+  const cv::Mat dz = cv::abs(depth_m(below) - depth_m(top));
+  s.level(top) = (dy < dz) & (dz < kStep_m) & (depth_m(top) > 0) & (depth_m(below) > 0);
+  return s;
+}
+
 void DepthRefineOptions::Validate() const {
   constexpr const char* kOwner = "DepthRefineOptions";
   DOASLAM_CHECK_OPTION(kOwner, depth_tolerance_m, depth_tolerance_m > 0);
@@ -104,7 +123,13 @@ ZoneMaskResult ZoneMasker::Compute(const std::vector<const DoaFrame*>& frames, c
     return result;
   }
   result.mask = cv::Mat(cam.height, cam.width, CV_8UC1, cv::Scalar(0));
+  std::optional<LevelSurfaces> level;  // of the whole image, found once for all zones
   for (std::size_t i = 0; i < result.zones.size(); ++i) {
+    const auto& z = result.zones[i];
+    const auto repeated = [&](const SoundZone& o) {
+      return o.center_rad == z.center_rad && o.low_rad == z.low_rad && o.high_rad == z.high_rad;
+    };
+    if (std::any_of(result.zones.begin(), result.zones.begin() + static_cast<long>(i), repeated)) continue;
     if (!surfaces[i]) {
       result.mask |= ZoneMask({result.zones[i]}, projector_, options_.mask);
       continue;
@@ -113,7 +138,9 @@ ZoneMaskResult ZoneMasker::Compute(const std::vector<const DoaFrame*>& frames, c
     const SoundZone capped{.center_rad = wide.center_rad,
                            .low_rad = std::max(wide.low_rad, wide.center_rad - 0.5 * std::numbers::pi),
                            .high_rad = std::min(wide.high_rad, wide.center_rad + 0.5 * std::numbers::pi)};
-    result.mask |= RefineWithDepth(ZoneMask({capped}, projector_, options_.mask), *surfaces[i], depth_m);
+    if (options_.depth.drop_floor && !level) level = LevelSurfaces::Of(depth_m, cam);
+    result.mask |= RefineWithDepth(ZoneMask({capped}, projector_, options_.mask), *surfaces[i], depth_m,
+                                   level ? &*level : nullptr);
   }
   return result;
 }
@@ -133,7 +160,8 @@ void ZoneMasker::FitBands(std::vector<SoundZone>& zones) const {
   for (auto& z : zones) z = Scaled(z, fits);
 }
 
-cv::Mat ZoneMasker::RefineWithDepth(const cv::Mat& band, const SourceSurface& surface, const cv::Mat& depth_m) const {
+cv::Mat ZoneMasker::RefineWithDepth(const cv::Mat& band, const SourceSurface& surface, const cv::Mat& depth_m,
+                                    const LevelSurfaces* level) const {
   const auto& opt = options_.depth;
   if (!band.at<std::uint8_t>(surface.pixel)) return band;
   // the connected pixels of the band from the tolerance in front of the surface's depth to the
@@ -141,7 +169,12 @@ cv::Mat ZoneMasker::RefineWithDepth(const cv::Mat& band, const SourceSurface& su
   const double tol = std::max(opt.depth_tolerance_m, opt.depth_tolerance_ratio * surface.depth_m);
   const double far = std::max(tol, opt.far_extent_m);
   cv::Mat within = (depth_m > surface.depth_m - tol) & (depth_m < surface.depth_m + far) & band;
-  if (opt.drop_floor) within &= ~FloorBelow(surface, depth_m);
+  if (level) {
+    // the floor: level pixels lower than the seed (camera y grows downwards)
+    const auto& cam = projector_.Camera();
+    const double seed_height_m = depth_m.at<float>(surface.pixel) * (surface.pixel.y - cam.cy) / cam.fy;
+    within &= ~(level->level & (level->height_m > seed_height_m));
+  }
   cv::Mat labels;
   cv::connectedComponents(within, labels, 8, CV_32S);
   cv::Mat segment = labels == labels.at<int>(surface.pixel);
@@ -150,27 +183,6 @@ cv::Mat ZoneMasker::RefineWithDepth(const cv::Mat& band, const SourceSurface& su
     cv::dilate(segment, segment, cv::getStructuringElement(cv::MORPH_ELLIPSE, {k, k}));
   }
   return segment & band;
-}
-
-cv::Mat ZoneMasker::FloorBelow(const SourceSurface& surface, const cv::Mat& depth_m) const {
-  // camera points Y = z (v - cy) / fy (y down); a pixel is level when, to the pixel kFloorRows
-  // below it, its height changes less than its depth (a surface within 45 deg of level) and the
-  // depth changes by less than kStep_m (not across an occluding edge)
-  constexpr int kFloorRows = 3;
-  constexpr double kStep_m = 0.15;
-  const auto& cam = projector_.Camera();
-  cv::Mat height_m(depth_m.size(), CV_32F);
-  for (int v = 0; v < depth_m.rows; ++v) {
-    height_m.row(v) = depth_m.row(v) * ((v - cam.cy) / cam.fy);
-  }
-  cv::Mat floor(depth_m.size(), CV_8U, cv::Scalar(0));
-  const int rows = depth_m.rows - kFloorRows;
-  const cv::Rect top(0, 0, depth_m.cols, rows), below(0, kFloorRows, depth_m.cols, rows);
-  const cv::Mat dy = cv::abs(height_m(below) - height_m(top)), dz = cv::abs(depth_m(below) - depth_m(top));
-  const double seed_height_m = depth_m.at<float>(surface.pixel) * (surface.pixel.y - cam.cy) / cam.fy;
-  floor(top) = (dy < dz) & (dz < kStep_m) & (height_m(top) > seed_height_m) & (depth_m(top) > 0) &
-               (depth_m(below) > 0);
-  return floor;
 }
 
 }  // namespace doaslam

@@ -37,6 +37,14 @@ struct ZoneMaskerOptions {
   void Validate() const;
 };
 
+/// Level pixels of a depth image (within 45 deg of horizontal towards the pixel 3 rows below,
+/// without an occluding edge between them) and every pixel's camera y, for leaving out the floor.
+struct LevelSurfaces {
+  cv::Mat level;     // CV_8U, 255 where level
+  cv::Mat height_m;  // CV_32F, camera y = z (v - cy) / fy (down)
+  static LevelSurfaces Of(const cv::Mat& depth_m, const PinholeCamera& cam);
+};
+
 /// The zones of one image and the exclusion mask they give (CV_8U, 255 = excluded).
 struct ZoneMaskResult {
   std::vector<SoundZone> zones;
@@ -65,9 +73,9 @@ class ZoneMasker {
   ZoneMaskResult Compute(const std::vector<const DoaFrame*>& frames, const cv::Mat& depth_m) const;
 
  private:
-  cv::Mat RefineWithDepth(const cv::Mat& band, const SourceSurface& surface, const cv::Mat& depth_m) const;
-  // CV_8U, 255 where the surface is within 45 deg of level and lower than the seed (camera y)
-  cv::Mat FloorBelow(const SourceSurface& surface, const cv::Mat& depth_m) const;
+  // `level` (with drop_floor) leaves the floor below the seed out of the segment
+  cv::Mat RefineWithDepth(const cv::Mat& band, const SourceSurface& surface, const cv::Mat& depth_m,
+                          const LevelSurfaces* level) const;
   void FitBands(std::vector<SoundZone>& zones) const;
 
   AzimuthProjector projector_;
