@@ -3,6 +3,7 @@
 // Frame-level DOA scoring for tests (doa.md section 7.2, greedy gate matching).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <vector>
@@ -31,6 +32,17 @@ struct DoaScore {
   double DetectionRate() const { return source_frames ? double(detected) / source_frames : 0.0; }
   double MeanError_deg() const { return detected ? sum_error_deg / detected : 0.0; }
   double FalsePerFrame() const { return frames ? double(false_peaks) / frames : 0.0; }
+
+  /// Pools another score into this one (scores of several recordings taken together).
+  DoaScore& operator+=(const DoaScore& o) {
+    source_frames += o.source_frames;
+    detected += o.detected;
+    false_peaks += o.false_peaks;
+    frames += o.frames;
+    sum_error_deg += o.sum_error_deg;
+    max_error_deg = std::max(max_error_deg, o.max_error_deg);
+    return *this;
+  }
 };
 
 inline double AngleError_deg(double a_rad, double b_rad) {

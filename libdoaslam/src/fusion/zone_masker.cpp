@@ -125,16 +125,14 @@ ZoneMaskResult ZoneMasker::Compute(const std::vector<const DoaFrame*>& frames, c
   result.mask = cv::Mat(cam.height, cam.width, CV_8UC1, cv::Scalar(0));
   std::optional<LevelSurfaces> level;  // of the whole image, found once for all zones
   for (std::size_t i = 0; i < result.zones.size(); ++i) {
-    const auto& z = result.zones[i];
-    const auto repeated = [&](const SoundZone& o) {
-      return o.center_rad == z.center_rad && o.low_rad == z.low_rad && o.high_rad == z.high_rad;
-    };
-    if (std::any_of(result.zones.begin(), result.zones.begin() + static_cast<long>(i), repeated)) continue;
+    const SoundZone& zone = result.zones[i];
+    const auto done = result.zones.begin() + static_cast<long>(i);
+    if (std::find(result.zones.begin(), done, zone) != done) continue;  // a repeated zone adds nothing
     if (!surfaces[i]) {
-      result.mask |= ZoneMask({result.zones[i]}, projector_, options_.mask);
+      result.mask |= ZoneMask({zone}, projector_, options_.mask);
       continue;
     }
-    const SoundZone wide = Scaled(result.zones[i], options_.depth.band_scale);
+    const SoundZone wide = Scaled(zone, options_.depth.band_scale);
     const SoundZone capped{.center_rad = wide.center_rad,
                            .low_rad = std::max(wide.low_rad, wide.center_rad - 0.5 * std::numbers::pi),
                            .high_rad = std::min(wide.high_rad, wide.center_rad + 0.5 * std::numbers::pi)};

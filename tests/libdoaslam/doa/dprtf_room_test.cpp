@@ -146,7 +146,6 @@ TEST(DprtfRoom, RandomRoomsMeetTheGoals) {
   std::mt19937 rng(2027);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   test::DoaScore total;
-  double sum_error_deg = 0.0;
   for (int k = 0; k < 36; ++k) {
     RoomCase c{.t60_s = 0.2 + 0.3 * u(rng), .snr_db = 10.0 + 10.0 * u(rng), .sources = {}};
     c.room_m = {4.0 + 4.0 * u(rng), 4.0 + 3.0 * u(rng), 2.5 + u(rng)};
@@ -165,14 +164,8 @@ TEST(DprtfRoom, RandomRoomsMeetTheGoals) {
       }
       if (apart) c.sources.push_back(s);
     }
-    const auto score = LocaliseInRoom(c);
-    total.source_frames += score.source_frames;
-    total.detected += score.detected;
-    total.false_peaks += score.false_peaks;
-    total.frames += score.frames;
-    sum_error_deg += score.sum_error_deg;
+    total += LocaliseInRoom(c);
   }
-  total.sum_error_deg = sum_error_deg;
   Print("36 random rooms", total);
   ExpectGoals(total);
 }

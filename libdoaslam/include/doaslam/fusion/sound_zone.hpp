@@ -20,6 +20,7 @@ struct SoundZone {
   double center_rad = 0.0;
   double low_rad = 0.0;
   double high_rad = 0.0;
+  bool operator==(const SoundZone&) const = default;
 };
 
 struct SoundZoneOptions {
