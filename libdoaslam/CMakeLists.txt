@@ -31,6 +31,7 @@ doaslam_add_library(NAME core
     src/vo/local_map.cpp
     src/vo/orb_extractor.cpp
     src/vo/orb_matcher.cpp
+    src/vo/pnp_ransac.cpp
     src/vo/pose_optimizer.cpp
     src/vo/quadtree_spread.cpp
     src/vo/rgbd_odometry.cpp

@@ -36,19 +36,25 @@ const std::vector<test::RgbdImage>& Frames() {
   return frames;
 }
 
-VoRun RunVo(const cv::Mat& exclusion_mask = cv::Mat(), const RgbdOdometryOptions& options = {}) {
+// `mask_of_frame(k)` is frame k's exclusion mask
+template <typename MaskOfFrame>
+VoRun RunVoMasked(MaskOfFrame mask_of_frame, const RgbdOdometryOptions& options = {}) {
   cv::setNumThreads(1);
   RgbdOdometry vo(PinholeCamera{}, options);
   VoRun run;
   for (int k = 0; k < kFrames; ++k) {
     const double t_s = k / 30.0;
     const auto& img = Frames()[static_cast<std::size_t>(k)];
-    const FrameResult r = vo.Track(img.gray, img.depth_m, t_s, exclusion_mask);
+    const FrameResult r = vo.Track(img.gray, img.depth_m, t_s, mask_of_frame(k));
     run.truth.push_back({t_s, test::SyntheticPath(k)});
     run.estimate.push_back({t_s, r.world_from_cam});
     run.results.push_back(r);
   }
   return run;
+}
+
+VoRun RunVo(const cv::Mat& exclusion_mask = cv::Mat(), const RgbdOdometryOptions& options = {}) {
+  return RunVoMasked([&](int) { return exclusion_mask; }, options);
 }
 
 TEST(SyntheticSceneVo, AteBelowOneCentimetreWithoutLostFrames) {
@@ -83,6 +89,30 @@ TEST(SyntheticSceneVo, TracksWithAnExclusionMaskAndKeepsNoFeatureInIt) {
   for (const auto& kp : f.keypoints) {
     EXPECT_EQ(mask.at<uchar>(cvRound(kp.pt.y), cvRound(kp.pt.x)), 0) << kp.pt;
   }
+}
+
+// A sound zone that jumps from one robot to another leaves the odometry a different part of the
+// view from one frame to the next: after 10 frames that see everything, the exclusion mask swaps
+// every 15 frames between the left and the right 60 % of the image, so the new frame shares no
+// feature with the last frame or the last keyframe; relocalising against the whole local map finds
+// the part seen earlier (the last keyframe alone: 20 frames lost, ATE 3.4 cm).
+TEST(SyntheticSceneVo, RelocalisesWhenTheMaskSwapsToAPartSeenEarlier) {
+  cv::Mat see_right(480, 640, CV_8UC1, cv::Scalar(0));
+  see_right.colRange(0, 384).setTo(255);
+  cv::Mat see_left(480, 640, CV_8UC1, cv::Scalar(0));
+  see_left.colRange(256, 640).setTo(255);
+  const cv::Mat see_all;
+  const VoRun run = RunVoMasked([&](int k) {
+    if (k < 10) return see_all;
+    return (k - 10) / 15 % 2 == 0 ? see_right : see_left;
+  });
+  int lost = 0;
+  for (const auto& r : run.results) lost += r.state == TrackingState::kLost ? 1 : 0;
+  const eval::AteResult ate = eval::ComputeAte(run.truth, run.estimate);
+  std::printf("synthetic room, mask swapping halves: %d lost, ATE RMSE %.5f m\n", lost,
+              ate.translation_m.rmse);
+  EXPECT_LE(lost, 3);
+  EXPECT_LE(ate.translation_m.rmse, 0.015);
 }
 
 TEST(SyntheticSceneVo, DeterministicForOneThread) {

@@ -108,11 +108,12 @@ FrameResult RgbdOdometry::Track(const cv::Mat& image, const cv::Mat& depth_m, do
     return result;
   }
 
-  // motion model first, the last keyframe by descriptors when that fails (§1.4)
+  // motion model first, the last keyframe by descriptors when that fails; when lost, the whole
+  // local map (§1.4)
   Tracked tracked;
   bool ok = false;
   if (last_ok_ && has_velocity_) ok = TrackMotionModel(frame, tracked);
-  if (!ok) ok = TrackKeyframeFallback(frame, tracked);
+  if (!ok) ok = last_ok_ ? TrackKeyframeFallback(frame, tracked) : Relocalise(frame, tracked);
   const auto t2 = Clock::now();
   result.stats.track_ms = Ms(t1, t2);
   if (ok) ok = TrackLocalMap(frame, tracked);
@@ -127,7 +128,9 @@ FrameResult RgbdOdometry::Track(const cv::Mat& image, const cv::Mat& depth_m, do
   }
 
   if (ok) {
-    const Eigen::Isometry3d previous_world_from_cam = last_cam_from_world_.inverse();
+    // after a lost frame the previous pose is only a prediction: restart from standing still
+    const Eigen::Isometry3d previous_world_from_cam =
+        last_ok_ ? last_cam_from_world_.inverse() : tracked.cam_from_world.inverse();
     velocity_ = tracked.cam_from_world * previous_world_from_cam;
     has_velocity_ = true;
     result.state = last_ok_ ? TrackingState::kTracked : TrackingState::kRelocalised;

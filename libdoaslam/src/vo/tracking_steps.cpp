@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) doaslam authors
-// Tracking steps of RgbdOdometry: motion model, keyframe fallback with PnP RANSAC, local map
-// (ORB-SLAM2 TrackWithMotionModel, TrackReferenceKeyFrame, TrackLocalMap; vo.md §1.4, §6).
+// Tracking steps of RgbdOdometry: motion model, keyframe fallback and relocalisation with PnP
+// RANSAC, local map (ORB-SLAM2 TrackWithMotionModel, TrackReferenceKeyFrame, Relocalization,
+// TrackLocalMap; vo.md §1.4, §6).
 #include <algorithm>
 #include <cmath>
 
 #include <Eigen/Core>
-#include <opencv2/calib3d.hpp>
-#include <opencv2/core/eigen.hpp>
 
 #include "doaslam/vo/orb_matcher.hpp"
+#include "doaslam/vo/pnp_ransac.hpp"
 #include "doaslam/vo/rgbd_odometry.hpp"
 
 namespace doaslam::vo {
@@ -66,34 +66,18 @@ bool RgbdOdometry::SolvePnp(const Frame& frame, const std::vector<std::pair<int,
                             Tracked& tracked) const {
   // RANSAC consensus over (keypoint, map point) pairs, independent of any pose prediction
   if (static_cast<int>(kp_point.size()) < options_.min_fallback_matches) return false;
-  std::vector<cv::Point3d> object;
-  std::vector<cv::Point2d> image;
+  std::vector<Eigen::Vector3d> p_in_world;
+  std::vector<Eigen::Vector2d> uv;
   for (const auto& [k, id] : kp_point) {
-    const Eigen::Vector3d& p = map_.Points()[static_cast<std::size_t>(id)].p_in_world;
-    object.emplace_back(p.x(), p.y(), p.z());
-    image.emplace_back(frame.uv[static_cast<std::size_t>(k)].x(),
-                       frame.uv[static_cast<std::size_t>(k)].y());
+    p_in_world.push_back(map_.Points()[static_cast<std::size_t>(id)].p_in_world);
+    uv.push_back(frame.uv[static_cast<std::size_t>(k)]);
   }
-  const cv::Mat K =
-      (cv::Mat_<double>(3, 3) << camera_.fx, 0, camera_.cx, 0, camera_.fy, camera_.cy, 0, 0, 1);
-  cv::Mat rvec;
-  cv::Mat tvec;
-  std::vector<int> inliers;
-  const bool solved = cv::solvePnPRansac(
-      object, image, K, cv::noArray(), rvec, tvec, false, options_.pnp_iterations,
-      static_cast<float>(options_.pnp_reprojection_px), 0.99, inliers, cv::SOLVEPNP_ITERATIVE);
-  if (!solved || static_cast<int>(inliers.size()) < options_.min_pose_inliers) return false;
-  cv::Mat R;
-  cv::Rodrigues(rvec, R);
-  Eigen::Matrix3d R_e;
-  Eigen::Vector3d t_e;
-  cv::cv2eigen(R, R_e);
-  cv::cv2eigen(tvec, t_e);
-  tracked.cam_from_world.setIdentity();
-  tracked.cam_from_world.linear() = R_e;
-  tracked.cam_from_world.translation() = t_e;
+  const auto pnp = SolvePnpRansac(p_in_world, uv, camera_, options_.pnp_reprojection_px,
+                                  options_.pnp_iterations, options_.min_pose_inliers);
+  if (!pnp) return false;
+  tracked.cam_from_world = pnp->cam_from_world;
   tracked.point_of_kp.assign(frame.Size(), -1);
-  for (int i : inliers) {
+  for (int i : pnp->inliers) {
     const auto& [k, id] = kp_point[static_cast<std::size_t>(i)];
     tracked.point_of_kp[static_cast<std::size_t>(k)] = id;
   }
@@ -142,21 +126,41 @@ bool RgbdOdometry::TrackMotionModel(const Frame& frame, Tracked& tracked) const 
 }
 
 bool RgbdOdometry::TrackKeyframeFallback(const Frame& frame, Tracked& tracked) const {
-  // descriptors of the last keyframe's points against the frame, then PnP RANSAC (vo.md §6)
+  // the last keyframe's points with the descriptors it observed them by (vo.md §1.4, reference
+  // keyframe)
   const Keyframe& kf = map_.Keyframes().back();
-  std::vector<Descriptor> kf_desc;
-  std::vector<int> kf_point;
+  std::vector<Descriptor> descriptors;
+  std::vector<int> point_ids;
   for (std::size_t k = 0; k < kf.frame.Size(); ++k) {
     const int id = kf.point_of_kp[k];
     if (id < 0 || map_.Points()[static_cast<std::size_t>(id)].bad) continue;
-    kf_desc.push_back(kf.frame.descriptors[k]);
-    kf_point.push_back(id);
+    descriptors.push_back(kf.frame.descriptors[k]);
+    point_ids.push_back(id);
   }
-  const auto pairs = MatchByDescriptor(frame.descriptors, kf_desc, 0.8, 100);
+  return TrackByDescriptors(frame, descriptors, point_ids, tracked);
+}
+
+bool RgbdOdometry::Relocalise(const Frame& frame, Tracked& tracked) const {
+  // every point of the window's keyframes, as ORB-SLAM2 relocalises against all its keyframes
+  // (vo.md §1.4): a frame that sees only part of the last keyframe's view still finds the map
+  std::vector<Descriptor> descriptors;
+  const std::vector<int> point_ids = map_.LocalPointIds();
+  descriptors.reserve(point_ids.size());
+  for (int id : point_ids) {
+    descriptors.push_back(map_.Points()[static_cast<std::size_t>(id)].descriptor);
+  }
+  return TrackByDescriptors(frame, descriptors, point_ids, tracked);
+}
+
+bool RgbdOdometry::TrackByDescriptors(const Frame& frame,
+                                      const std::vector<Descriptor>& descriptors,
+                                      const std::vector<int>& point_ids, Tracked& tracked) const {
+  // brute-force descriptor matching with a ratio test, then PnP RANSAC (vo.md §6)
+  const auto pairs = MatchByDescriptor(frame.descriptors, descriptors, 0.8, 100);
   if (static_cast<int>(pairs.size()) < options_.min_fallback_matches) return false;
 
   std::vector<std::pair<int, int>> kp_point;
-  for (const auto& [q, t] : pairs) kp_point.emplace_back(q, kf_point[static_cast<std::size_t>(t)]);
+  for (const auto& [q, t] : pairs) kp_point.emplace_back(q, point_ids[static_cast<std::size_t>(t)]);
   if (!SolvePnp(frame, kp_point, tracked)) return false;
   return Optimize(frame, tracked) >= options_.min_pose_inliers;
 }

@@ -98,6 +98,9 @@ class RgbdOdometry {
 
   bool TrackMotionModel(const Frame& frame, Tracked& tracked) const;
   bool TrackKeyframeFallback(const Frame& frame, Tracked& tracked) const;
+  bool Relocalise(const Frame& frame, Tracked& tracked) const;
+  bool TrackByDescriptors(const Frame& frame, const std::vector<Descriptor>& descriptors,
+                          const std::vector<int>& point_ids, Tracked& tracked) const;
   bool TrackLocalMap(const Frame& frame, Tracked& tracked);
   bool SolvePnp(const Frame& frame, const std::vector<std::pair<int, int>>& kp_point,
                 Tracked& tracked) const;
