@@ -20,6 +20,7 @@ doaslam_add_library(NAME core
     src/doa/srp_phat.cpp
     src/fusion/azimuth_projection.cpp
     src/fusion/doa_time_association.cpp
+    src/fusion/level_surfaces.cpp
     src/fusion/method.cpp
     src/fusion/pipeline.cpp
     src/fusion/sound_zone.cpp

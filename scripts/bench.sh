@@ -15,7 +15,7 @@ scripts/setup.sh
 build=${DOASLAM_BUILD_DIR:-build}
 out=bench/results
 mkdir -p "$out"
-benches=(doa_bench vo_bench sim_bench render_bench)
+benches=(doa_bench vo_bench fusion_bench sim_bench render_bench)
 mode=${1:-}
 
 if [[ $mode == --smoke ]]; then
@@ -87,7 +87,7 @@ PY
 }
 
 if [[ $mode == --scaling ]]; then
-  programs=(doa_bench vo_bench sim_bench)  # render_bench has no sweep
+  programs=(doa_bench vo_bench sim_bench)  # fusion_bench and render_bench have no sweep
   run_programs Scaling .scaling
   merge "$out/scaling.json" .scaling ""
   python3 scripts/plot_scaling.py "$out/scaling.json" docs/images | tee -a "$out/scaling.md"

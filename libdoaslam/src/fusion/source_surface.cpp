@@ -42,12 +42,14 @@ void SourceSurfaceOptions::Validate() const {
   DOASLAM_CHECK_OPTION(kOwner, strip_half_width_deg, strip_half_width_deg > 0 && strip_half_width_deg <= 45);
   DOASLAM_CHECK_OPTION(kOwner, upright_baseline_m, upright_baseline_m > 0);
   DOASLAM_CHECK_OPTION(kOwner, upright_ratio, upright_ratio > 0);
+  DOASLAM_CHECK_OPTION(kOwner, min_above_floor_m, min_above_floor_m > 0);
   DOASLAM_CHECK_OPTION(kOwner, min_surface_px, min_surface_px >= 1);
   DOASLAM_CHECK_OPTION(kOwner, pixel_step, pixel_step >= 1);
 }
 
 std::optional<SourceSurface> FindSourceSurface(const cv::Mat& depth_m, const AzimuthProjector& projector,
-                                               const SoundZone& zone, const SourceSurfaceOptions& options) {
+                                               const SoundZone& zone, const SourceSurfaceOptions& options,
+                                               const FloorPlane* floor) {
   options.Validate();
   const auto& cam = projector.Camera();
   if (depth_m.type() != CV_32FC1 || depth_m.rows != cam.height || depth_m.cols != cam.width) {
@@ -58,31 +60,36 @@ std::optional<SourceSurface> FindSourceSurface(const cv::Mat& depth_m, const Azi
   const auto strip = StripColumns(projector, zone, cam.fx * std::tan(options.strip_half_width_deg * kDegToRad));
   if (!strip) return std::nullopt;
 
-  // upright pixels of the strip: camera points P(v) = z ((u - cx)/fx, (v - cy)/fy, 1) and the one
-  // k rows below, k chosen so that they are upright_baseline_m apart on a vertical surface
-  std::vector<Candidate> upright;
+  // candidate pixels of the strip: upright — camera points P(v) = z ((u - cx)/fx, (v - cy)/fy, 1)
+  // and the one k rows below differ more in height than in depth, k chosen so that they are
+  // upright_baseline_m apart on a vertical surface — or above the floor
+  std::vector<Candidate> candidates;
   const int step = options.pixel_step;
   for (int v = 0; v < depth_m.rows; v += step) {
     const float* row = depth_m.ptr<float>(v);
     for (int u = strip->first; u <= strip->second; u += step) {
       const float z1 = row[u];
       if (!(z1 > 0.0f)) continue;
+      if (floor && floor->HeightOf(cam.Unproject(Eigen::Vector2d(u, v), z1)) >= options.min_above_floor_m) {
+        candidates.push_back({z1, {u, v}});
+        continue;
+      }
       const int k = std::max(1, static_cast<int>(std::lround(options.upright_baseline_m * cam.fy / z1)));
       if (v + k >= depth_m.rows) continue;
       const float z2 = depth_m.at<float>(v + k, u);
       if (!(z2 > 0.0f)) continue;
       const double dy = (z2 * (v + k - cam.cy) - z1 * (v - cam.cy)) / cam.fy;
       const double dz = static_cast<double>(z2) - z1;
-      if (std::abs(dy) >= options.upright_ratio * std::abs(dz)) upright.push_back({z1, {u, v}});
+      if (std::abs(dy) >= options.upright_ratio * std::abs(dz)) candidates.push_back({z1, {u, v}});
     }
   }
   const auto n = static_cast<std::size_t>(options.min_surface_px);
-  if (upright.size() < n) return std::nullopt;
+  if (candidates.size() < n) return std::nullopt;
 
-  // the min_surface_px-th nearest upright pixel: isolated specks nearer than the surface are skipped
-  std::nth_element(upright.begin(), upright.begin() + static_cast<long>(n - 1), upright.end(),
+  // the min_surface_px-th nearest candidate: isolated specks nearer than the surface are skipped
+  std::nth_element(candidates.begin(), candidates.begin() + static_cast<long>(n - 1), candidates.end(),
                    [](const Candidate& a, const Candidate& b) { return a.depth_m < b.depth_m; });
-  const Candidate& c = upright[n - 1];
+  const Candidate& c = candidates[n - 1];
   const Eigen::Vector3d p_in_cam = cam.Unproject(Eigen::Vector2d(c.pixel.x, c.pixel.y), c.depth_m);
   const Eigen::Vector3d p_in_array = projector.CamFromArray().inverse() * p_in_cam;
   return SourceSurface{.depth_m = c.depth_m, .range_m = std::hypot(p_in_array.x(), p_in_array.y()), .pixel = c.pixel};

@@ -38,31 +38,13 @@ double BandFraction(const std::vector<SoundZone>& zones, const AzimuthProjector&
 
 }  // namespace
 
-LevelSurfaces LevelSurfaces::Of(const cv::Mat& depth_m, const PinholeCamera& cam) {
-  // camera points Y = z (v - cy) / fy (y down); a pixel is level when, to the pixel kRows below
-  // it, its height changes less than its depth (a surface within 45 deg of level) and the depth
-  // changes by less than kStep_m (not across an occluding edge)
-  constexpr int kRows = 3;
-  constexpr double kStep_m = 0.15;
-  LevelSurfaces s{.level = cv::Mat(depth_m.size(), CV_8U, cv::Scalar(0)),
-                  .height_m = cv::Mat(depth_m.size(), CV_32F)};
-  for (int v = 0; v < depth_m.rows; ++v) {
-    s.height_m.row(v) = depth_m.row(v) * ((v - cam.cy) / cam.fy);
-  }
-  const int rows = depth_m.rows - kRows;
-  const cv::Rect top(0, 0, depth_m.cols, rows), below(0, kRows, depth_m.cols, rows);
-  const cv::Mat dy = cv::abs(s.height_m(below) - s.height_m(top));
-  const cv::Mat dz = cv::abs(depth_m(below) - depth_m(top));
-  s.level(top) = (dy < dz) & (dz < kStep_m) & (depth_m(top) > 0) & (depth_m(below) > 0);
-  return s;
-}
-
 void DepthRefineOptions::Validate() const {
   constexpr const char* kOwner = "DepthRefineOptions";
   DOASLAM_CHECK_OPTION(kOwner, depth_tolerance_m, depth_tolerance_m > 0);
   DOASLAM_CHECK_OPTION(kOwner, depth_tolerance_ratio, depth_tolerance_ratio >= 0);
   DOASLAM_CHECK_OPTION(kOwner, far_extent_m, far_extent_m >= 0);
   DOASLAM_CHECK_OPTION(kOwner, band_scale, band_scale >= 1);
+  DOASLAM_CHECK_OPTION(kOwner, floor_margin_m, floor_margin_m > 0);
   DOASLAM_CHECK_OPTION(kOwner, dilate_px, dilate_px >= 0);
 }
 
@@ -71,6 +53,7 @@ void ZoneMaskerOptions::Validate() const {
   zones.Validate();
   mask.Validate();
   surface.Validate();
+  floor.Validate();
   depth.Validate();
   DOASLAM_CHECK_OPTION(kOwner, source_radius_m, source_radius_m >= 0);
   DOASLAM_CHECK_OPTION(kOwner, max_subtended_half_width_deg,
@@ -97,6 +80,9 @@ ZoneMaskResult ZoneMasker::Compute(const std::vector<const DoaFrame*>& frames, c
   ZoneMaskResult result;
   std::vector<std::optional<SourceSurface>> surfaces;
   const bool wants_surface = has_depth && (options_.source_radius_m > 0.0 || options_.depth_refined);
+  // the floor of the whole image, found once for all zones
+  bool floor_searched = false;
+  std::optional<FloorPlane> floor;
   for (const DoaFrame* frame : frames) {
     std::vector<double> peaks;
     for (const auto& p : frame->peaks) peaks.push_back(p.azimuth_rad);
@@ -108,7 +94,11 @@ ZoneMaskResult ZoneMasker::Compute(const std::vector<const DoaFrame*>& frames, c
       if (same != result.zones.end()) {
         surface = surfaces[static_cast<std::size_t>(same - result.zones.begin())];
       } else if (wants_surface) {
-        surface = FindSourceSurface(depth_m, projector_, zone, options_.surface);
+        if (!floor_searched) {
+          floor = EstimateFloor(depth_m, cam, options_.floor);
+          floor_searched = true;
+        }
+        surface = FindSourceSurface(depth_m, projector_, zone, options_.surface, floor ? &*floor : nullptr);
       }
       result.zones.push_back(surface ? WidenToSubtend(zone, options_.source_radius_m, surface->range_m,
                                                       options_.max_subtended_half_width_deg)
@@ -123,7 +113,13 @@ ZoneMaskResult ZoneMasker::Compute(const std::vector<const DoaFrame*>& frames, c
     return result;
   }
   result.mask = cv::Mat(cam.height, cam.width, CV_8UC1, cv::Scalar(0));
-  std::optional<LevelSurfaces> level;  // of the whole image, found once for all zones
+  // what drop_floor leaves out: level pixels near the floor, or without one, below the seed
+  std::optional<LevelSurfaces> level;
+  cv::Mat floor_height_m;
+  if (options_.depth.drop_floor && std::any_of(surfaces.begin(), surfaces.end(), [](const auto& s) { return s.has_value(); })) {
+    level = LevelSurfaces::Of(depth_m, cam);
+    if (floor) floor_height_m = floor->HeightMap(depth_m, cam);
+  }
   for (std::size_t i = 0; i < result.zones.size(); ++i) {
     const SoundZone& zone = result.zones[i];
     const auto done = result.zones.begin() + static_cast<long>(i);
@@ -136,9 +132,8 @@ ZoneMaskResult ZoneMasker::Compute(const std::vector<const DoaFrame*>& frames, c
     const SoundZone capped{.center_rad = wide.center_rad,
                            .low_rad = std::max(wide.low_rad, wide.center_rad - 0.5 * std::numbers::pi),
                            .high_rad = std::min(wide.high_rad, wide.center_rad + 0.5 * std::numbers::pi)};
-    if (options_.depth.drop_floor && !level) level = LevelSurfaces::Of(depth_m, cam);
     result.mask |= RefineWithDepth(ZoneMask({capped}, projector_, options_.mask), *surfaces[i], depth_m,
-                                   level ? &*level : nullptr);
+                                   level ? &*level : nullptr, floor_height_m);
   }
   return result;
 }
@@ -159,7 +154,7 @@ void ZoneMasker::FitBands(std::vector<SoundZone>& zones) const {
 }
 
 cv::Mat ZoneMasker::RefineWithDepth(const cv::Mat& band, const SourceSurface& surface, const cv::Mat& depth_m,
-                                    const LevelSurfaces* level) const {
+                                    const LevelSurfaces* level, const cv::Mat& floor_height_m) const {
   const auto& opt = options_.depth;
   if (!band.at<std::uint8_t>(surface.pixel)) return band;
   // the connected pixels of the band from the tolerance in front of the surface's depth to the
@@ -168,11 +163,15 @@ cv::Mat ZoneMasker::RefineWithDepth(const cv::Mat& band, const SourceSurface& su
   const double far = std::max(tol, opt.far_extent_m);
   cv::Mat within = (depth_m > surface.depth_m - tol) & (depth_m < surface.depth_m + far) & band;
   if (level) {
-    // the floor: level pixels lower than the seed (camera y grows downwards)
+    // the floor: level pixels near the floor plane, or without one, lower than the seed (camera y
+    // grows downwards); a robot's top is level too, but above the floor
     const auto& cam = projector_.Camera();
     const double seed_height_m = depth_m.at<float>(surface.pixel) * (surface.pixel.y - cam.cy) / cam.fy;
-    within &= ~(level->level & (level->height_m > seed_height_m));
+    const cv::Mat near_floor = floor_height_m.empty() ? cv::Mat(level->height_m > seed_height_m)
+                                                      : cv::Mat(floor_height_m < opt.floor_margin_m);
+    within &= ~(level->level & near_floor);
   }
+  if (!within.at<std::uint8_t>(surface.pixel)) return band;
   cv::Mat labels;
   cv::connectedComponents(within, labels, 8, CV_32S);
   cv::Mat segment = labels == labels.at<int>(surface.pixel);

@@ -12,50 +12,14 @@
 #include "doaslam/audio/array_geometry.hpp"
 #include "doaslam/error.hpp"
 #include "doaslam/fusion/zone_masker.hpp"
+#include "support/box_scene.hpp"
 
 namespace doaslam {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-const PinholeCamera kCam{.width = 640, .height = 480, .fx = 500.0, .fy = 500.0, .cx = 319.5, .cy = 239.5};
-
-// A robot-sized box on the floor in front of a wall, seen by a camera camera_height_m above the
-// floor and pitched down by pitch_deg. The scene frame has x right, y down, z forward and
-// horizontal, its origin at the camera; depth is the camera z of the nearest hit.
-struct BoxScene {
-  double camera_height_m = 0.7;
-  double pitch_deg = 0.0;
-  double box_center_x_m = 0.0;  // lateral position of the box's front face centre
-  double box_depth_m = 2.0;     // horizontal distance of the front face
-  double box_half_width_m = 0.45;
-  double box_height_m = 0.4;
-  double wall_depth_m = 5.0;
-
-  cv::Mat Render() const {
-    cv::Mat depth(kCam.height, kCam.width, CV_32F);
-    const double c = std::cos(pitch_deg * kDeg), s = std::sin(pitch_deg * kDeg);
-    for (int v = 0; v < kCam.height; ++v) {
-      for (int u = 0; u < kCam.width; ++u) {
-        // camera ray with unit camera depth, rotated into the scene frame (pitch about x)
-        const double x = (u - kCam.cx) / kCam.fx, y_c = (v - kCam.cy) / kCam.fy;
-        const double y = c * y_c + s, z = -s * y_c + c;
-        double t = std::numeric_limits<double>::infinity();
-        if (y > 0) t = camera_height_m / y;  // floor
-        if (z > 0) t = std::min(t, wall_depth_m / z);
-        if (z > 0) {
-          const double tb = box_depth_m / z;
-          const double xb = tb * x, yb = tb * y;
-          if (std::abs(xb - box_center_x_m) <= box_half_width_m && yb >= camera_height_m - box_height_m &&
-              yb <= camera_height_m) {
-            t = std::min(t, tb);
-          }
-        }
-        depth.at<float>(v, u) = static_cast<float>(t);  // t is the camera depth: the ray has z_c = 1
-      }
-    }
-    return depth;
-  }
-};
+const PinholeCamera kCam = test::BoxScene::Camera();
+using test::BoxScene;
 
 Eigen::VectorXd Grid() {
   Eigen::VectorXd az(72);
@@ -89,6 +53,39 @@ TEST(FindSourceSurface, ReturnsTheBoxNotTheNearerFloor) {
     EXPECT_NEAR(surface->range_m, scene.box_depth_m, 0.04 * scene.box_depth_m) << pitch_deg;
     EXPECT_GT(surface->pixel.y, 240) << "the box is below the horizon";
   }
+}
+
+// An AGV passing 0.4 m in front of a camera 0.7 m above the floor: its front face (0.4 m high) is
+// below the field of view and only its top is seen, with the wall 5 m away above it. Upright
+// surfaces alone give the wall; with the floor plane the top, lying 0.4 m above the floor, is the
+// source's surface, and the depth-refined zone covers the top and leaves the wall.
+TEST(FindSourceSurface, ARobotSeenOnlyFromAboveIsFoundOnItsTop) {
+  const BoxScene scene{.pitch_deg = 5.0, .box_depth_m = 0.4, .box_half_width_m = 0.45, .box_length_m = 0.9};
+  const cv::Mat depth = scene.Render();
+  ASSERT_GT(depth.at<float>(kCam.height - 1, 320), scene.box_depth_m) << "the front face must be out of view";
+  Eigen::Isometry3d cam_from_array = AzureKinectCamFromArray();
+  cam_from_array.translation().setZero();
+  const AzimuthProjector projector(kCam, cam_from_array);
+  const auto upright_only = FindSourceSurface(depth, projector, ZoneAround(0.0));
+  ASSERT_TRUE(upright_only.has_value());
+  EXPECT_GT(upright_only->range_m, 4.5) << "without the floor: the wall";
+
+  const auto floor = EstimateFloor(depth, kCam);
+  ASSERT_TRUE(floor.has_value());
+  const auto surface = FindSourceSurface(depth, projector, ZoneAround(0.0), {}, &*floor);
+  ASSERT_TRUE(surface.has_value());
+  EXPECT_GE(surface->range_m, scene.box_depth_m);
+  EXPECT_LE(surface->range_m, scene.box_depth_m + scene.box_length_m);
+  EXPECT_GT(surface->pixel.y, kCam.cy) << "the top is below the horizon";
+
+  ZoneMaskerOptions options{.zones = {.adaptive = false, .min_half_width_deg = 10.0}, .depth_refined = true};
+  const DoaFrame frame = PeakAt(0.0);
+  const cv::Mat mask = ZoneMasker(projector, Grid(), options).Compute({&frame}, depth).mask;
+  const cv::Mat top = cv::abs(floor->HeightMap(depth, kCam) - scene.box_height_m) < 0.02;
+  ASSERT_GT(cv::countNonZero(top), 20000);
+  EXPECT_GE(cv::countNonZero(mask & top), 0.9 * cv::countNonZero(top));
+  const cv::Mat wall = depth > 4.9f;
+  EXPECT_LE(cv::countNonZero(mask & wall), 0.02 * cv::countNonZero(wall));
 }
 
 // No upright surface with depth along the direction (an empty depth image), or a direction behind

@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include "doaslam/doa/doa_localizer.hpp"
+#include "doaslam/fusion/level_surfaces.hpp"
 #include "doaslam/fusion/sound_zone.hpp"
 #include "doaslam/fusion/source_surface.hpp"
 
@@ -19,8 +20,10 @@ struct DepthRefineOptions {
   double far_extent_m = 0.7;  // ... and up to this far behind it (the source's body: tops, sides)
   double band_scale = 2.0;    // the zone is widened by this factor about its centre before the
                               // cut (at most 90 deg each side): the segment, not the band, bounds it
-  bool drop_floor = true;     // leave out level surfaces lower than the seed (the floor the
-                              // source stands on) so that the segment does not run along it
+  bool drop_floor = true;     // leave out the floor the source stands on, so that the segment
+                              // does not run along it: level pixels within floor_margin_m of the
+                              // floor plane, or, when none is found, lower than the seed
+  double floor_margin_m = 0.05;
   int dilate_px = 6;          // the segment is widened by this many pixels
   void Validate() const;
 };
@@ -31,18 +34,11 @@ struct ZoneMaskerOptions {
   double source_radius_m = 0.35;  // half-width of a sounding robot for range-aware zones (0: off)
   double max_subtended_half_width_deg = 45.0;  // cap of the range-aware widening, each side
   SourceSurfaceOptions surface; // finding the source's range in the depth image
+  FloorOptions floor;           // the floor plane, for the source surface and drop_floor
   double max_band_fraction = 0.75;  // full-height bands cover at most this share of the columns (1: no cap)
   bool depth_refined = false;   // cut each band to the depth segment of the source
   DepthRefineOptions depth;     // used when depth_refined
   void Validate() const;
-};
-
-/// Level pixels of a depth image (within 45 deg of horizontal towards the pixel 3 rows below,
-/// without an occluding edge between them) and every pixel's camera y, for leaving out the floor.
-struct LevelSurfaces {
-  cv::Mat level;     // CV_8U, 255 where level
-  cv::Mat height_m;  // CV_32F, camera y = z (v - cy) / fy (down)
-  static LevelSurfaces Of(const cv::Mat& depth_m, const PinholeCamera& cam);
 };
 
 /// The zones of one image and the exclusion mask they give (CV_8U, 255 = excluded).
@@ -54,7 +50,8 @@ struct ZoneMaskResult {
 /// Turns the DOA frames belonging to one image into its exclusion mask: the union of the
 /// sound-zone bands of every peak of every frame.
 /// - Range-aware zones (source_radius_m > 0, depth given): the source's range is the distance to
-///   the nearest upright surface along its direction (FindSourceSurface), and the zone is widened
+///   the nearest upright surface, or surface above the floor (EstimateFloor), along its direction
+///   (FindSourceSurface), and the zone is widened
 ///   to the angle a source of half-width source_radius_m subtends there (WidenToSubtend), so a
 ///   robot near the camera is covered across its whole width.
 /// - Full-height bands (no depth refinement) never cover more than max_band_fraction of the
@@ -73,9 +70,10 @@ class ZoneMasker {
   ZoneMaskResult Compute(const std::vector<const DoaFrame*>& frames, const cv::Mat& depth_m) const;
 
  private:
-  // `level` (with drop_floor) leaves the floor below the seed out of the segment
+  // with `level` (drop_floor), its level pixels lower than floor_margin_m in `floor_height_m`,
+  // or, when that is empty, lower than the seed, are left out of the segment
   cv::Mat RefineWithDepth(const cv::Mat& band, const SourceSurface& surface, const cv::Mat& depth_m,
-                          const LevelSurfaces* level) const;
+                          const LevelSurfaces* level, const cv::Mat& floor_height_m) const;
   void FitBands(std::vector<SoundZone>& zones) const;
 
   AzimuthProjector projector_;
