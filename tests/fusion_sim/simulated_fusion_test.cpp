@@ -32,11 +32,11 @@ struct Runs {
   Trajectory groundtruth;
 };
 
-// simulates the scenario at the test's length and size, then runs the three methods on it
-Runs RunScenario(const std::string& name) {
+// simulates the scenario at `duration_s` and the test's size, then runs the three methods on it
+Runs RunScenario(const std::string& name, double duration_s = kDuration_s) {
   TempDir dir;
   dataset::Scenario scenario = dataset::BuiltinScenario(name);
-  scenario.duration_s = kDuration_s;
+  scenario.duration_s = duration_s;
   scenario.camera.width = kWidth_px;
   scenario.camera.height = kHeight_px;
   dataset::ValidateScenario(scenario);
@@ -80,6 +80,18 @@ TEST_P(SimulatedFusionTest, ZonesCoverSoundingRobotsAndCutTheirInliersToAQuarter
   // the robot drags plain VO; the depth-refined zones remove it and keep the background
   const double vo_ate_m = Ate_m(runs, runs.vo), depth_ate_m = Ate_m(runs, runs.doaslam_depth);
   std::printf("ATE RMSE: vo %.4f m, doaslam %.4f m, doaslam+depth %.4f m\n", vo_ate_m,
+              Ate_m(runs, runs.doaslam), depth_ate_m);
+  EXPECT_LE(depth_ate_m, vo_ate_m / 3.0);
+}
+
+// mo4 at full length: from 12.5 s on the AGV passes so close under the camera that only its top
+// is in view. Its surface must be found on the top (above the floor plane), not on the wall beyond
+// it, or the depth-refined zone masks the wall and leaves the robot (ATE 0.32 m against vo's 0.46 m
+// before the floor plane).
+TEST(SimulatedFusion, DepthRefinedZonesTakeARobotSeenFromAbove) {
+  const Runs runs = RunScenario("mo4", 20.0);
+  const double vo_ate_m = Ate_m(runs, runs.vo), depth_ate_m = Ate_m(runs, runs.doaslam_depth);
+  std::printf("mo4 ATE RMSE: vo %.4f m, doaslam %.4f m, doaslam+depth %.4f m\n", vo_ate_m,
               Ate_m(runs, runs.doaslam), depth_ate_m);
   EXPECT_LE(depth_ate_m, vo_ate_m / 3.0);
 }
