@@ -98,7 +98,8 @@ ZoneMaskResult ZoneMasker::Compute(const std::vector<const DoaFrame*>& frames, c
           floor = EstimateFloor(depth_m, cam, options_.floor);
           floor_searched = true;
         }
-        surface = FindSourceSurface(depth_m, projector_, zone, options_.surface, floor ? &*floor : nullptr);
+        surface = FindSourceSurface(depth_m, projector_, SearchZone(zone), options_.surface,
+                                    floor ? &*floor : nullptr);
       }
       result.zones.push_back(surface ? WidenToSubtend(zone, options_.source_radius_m, surface->range_m,
                                                       options_.max_subtended_half_width_deg)
@@ -136,6 +137,13 @@ ZoneMaskResult ZoneMasker::Compute(const std::vector<const DoaFrame*>& frames, c
                                    level ? &*level : nullptr, floor_height_m);
   }
   return result;
+}
+
+SoundZone ZoneMasker::SearchZone(const SoundZone& zone) const {
+  if (!(options_.source_radius_m > 0.0)) return zone;
+  // a source as wide as it is far subtends more than the cap: the widest the zone can become
+  const double max_deg = options_.max_subtended_half_width_deg;
+  return WidenToSubtend(zone, std::tan(max_deg * std::numbers::pi / 180.0), 1.0, max_deg);
 }
 
 void ZoneMasker::FitBands(std::vector<SoundZone>& zones) const {

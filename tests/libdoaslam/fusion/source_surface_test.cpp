@@ -149,6 +149,27 @@ TEST(ZoneMasker, RangeAwareZoneSpansTheProjectedBox) {
   }
 }
 
+// A robot heard 42 deg to the right, its centre outside the 32.6 deg half field of view, its left
+// part in the image (columns 545-639): the DOA zone (+-8 deg) lies wholly outside the view. The
+// surface is looked for as far as the widening could reach, at the right border, and the zone
+// widened to the robot's range then masks the part of it in view.
+TEST(ZoneMasker, RobotHeardJustOutsideTheViewIsMaskedAtTheBorder) {
+  const double depth_m = 1.0, x_m = depth_m * std::tan(42.0 * kDeg);
+  const BoxScene scene{.box_center_x_m = x_m, .box_depth_m = depth_m};
+  Eigen::Isometry3d cam_from_array = AzureKinectCamFromArray();
+  cam_from_array.translation().setZero();
+  const AzimuthProjector projector(kCam, cam_from_array);
+  const ZoneMaskerOptions options{.zones = {.adaptive = false, .min_half_width_deg = 8.0}};
+  const DoaFrame frame = PeakAt(-42.0 * kDeg);  // array y is left = -x_cam
+  ASSERT_FALSE(ZoneColumns(ZoneAround(-42.0 * kDeg, 8.0), projector).has_value())
+      << "the zone itself must lie outside the view";
+  const cv::Mat mask = ZoneMasker(projector, Grid(), options).Compute({&frame}, scene.Render()).mask;
+  const int box_first = static_cast<int>(std::ceil(kCam.cx + kCam.fx * (x_m - scene.box_half_width_m) / depth_m));
+  const cv::Mat box_columns = mask.row(420).colRange(box_first, kCam.width);  // a row of the face
+  EXPECT_GE(cv::countNonZero(box_columns), 0.8 * box_columns.cols);
+  EXPECT_EQ(cv::countNonZero(mask.row(420).colRange(0, box_first - 20)), 0);
+}
+
 // Five sources across the view would mask nearly every column; the bands are narrowed about their
 // centres until they cover max_band_fraction of the columns, and every source keeps its centre.
 TEST(ZoneMasker, FullHeightBandsLeaveBackgroundToTrack) {

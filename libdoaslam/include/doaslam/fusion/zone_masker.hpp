@@ -51,9 +51,10 @@ struct ZoneMaskResult {
 /// sound-zone bands of every peak of every frame.
 /// - Range-aware zones (source_radius_m > 0, depth given): the source's range is the distance to
 ///   the nearest upright surface, or surface above the floor (EstimateFloor), along its direction
-///   (FindSourceSurface), and the zone is widened
-///   to the angle a source of half-width source_radius_m subtends there (WidenToSubtend), so a
-///   robot near the camera is covered across its whole width.
+///   (FindSourceSurface, searched up to max_subtended_half_width_deg from the direction, so also
+///   at the image border for a source heard just outside the view), and the zone is widened to
+///   the angle a source of half-width source_radius_m subtends there (WidenToSubtend), so a robot
+///   near the camera is covered across its whole width.
 /// - Full-height bands (no depth refinement) never cover more than max_band_fraction of the
 ///   columns: beyond it every zone is narrowed about its centre by a common factor, so the
 ///   odometry keeps static background to track.
@@ -75,6 +76,10 @@ class ZoneMasker {
   cv::Mat RefineWithDepth(const cv::Mat& band, const SourceSurface& surface, const cv::Mat& depth_m,
                           const LevelSurfaces* level, const cv::Mat& floor_height_m) const;
   void FitBands(std::vector<SoundZone>& zones) const;
+  // where the source's surface is looked for: with range-aware zones, the zone widened to
+  // max_subtended_half_width_deg, so that a source heard just outside the field of view, whose
+  // near side may already be in the image, is looked for at the image border
+  SoundZone SearchZone(const SoundZone& zone) const;
 
   AzimuthProjector projector_;
   Eigen::VectorXd grid_azimuth_rad_;
