@@ -117,7 +117,9 @@ ZoneMaskResult ZoneMasker::Compute(const std::vector<const DoaFrame*>& frames, c
   // what drop_floor leaves out: level pixels near the floor, or without one, below the seed
   std::optional<LevelSurfaces> level;
   cv::Mat floor_height_m;
-  if (options_.depth.drop_floor && std::any_of(surfaces.begin(), surfaces.end(), [](const auto& s) { return s.has_value(); })) {
+  const bool any_surface =
+      std::any_of(surfaces.begin(), surfaces.end(), [](const auto& s) { return s.has_value(); });
+  if (options_.depth.drop_floor && any_surface) {
     level = LevelSurfaces::Of(depth_m, cam);
     if (floor) floor_height_m = floor->HeightMap(depth_m, cam);
   }
