@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numbers>
+#include <numeric>
 #include <random>
 #include <vector>
 
@@ -16,13 +18,12 @@ namespace doaslam {
 
 namespace {
 
-constexpr std::size_t kMinPoints = 50;
-constexpr unsigned kSeed = 12345;
-constexpr double kBelow_m = 0.1;
-constexpr int kRefits = 3;
-constexpr int kRows = 3;          // a pixel is level towards the pixel this many rows below
-constexpr double kStep_m = 0.15;  // ... unless their depths differ by this (an occluding edge)  //
-                                  // a point this far below a plane is seen through it
+constexpr std::size_t kMinPoints = 50;  // level points needed for a plane
+constexpr unsigned kSeed = 12345;        // RANSAC's random draws: the same floor every run
+constexpr double kBelow_m = 0.1;         // a point this far below a plane is seen through it
+constexpr int kRefits = 3;               // least-squares refits of the best sample plane
+constexpr int kRows = 3;                 // a pixel is level towards the pixel this many rows below
+constexpr double kStep_m = 0.15;         // ... unless their depths differ by this (an occluding edge)
 
 // a pixel at row v with depth z is level towards the one kRows below it (depth z_below): their
 // camera points differ less in height (y) than in depth, and by less than kStep_m in depth
@@ -107,8 +108,9 @@ LevelSurfaces LevelSurfaces::Of(const cv::Mat& depth_m, const PinholeCamera& cam
     const float* z = depth_m.ptr<float>(v);
     const float* z_below = depth_m.ptr<float>(v + kRows);
     std::uint8_t* level = s.level.ptr<std::uint8_t>(v);
-    for (int u = 0; u < depth_m.cols; ++u)
+    for (int u = 0; u < depth_m.cols; ++u) {
       level[u] = LevelTowardsBelow(z[u], z_below[u], v, cam) ? 255 : 0;
+    }
   }
   return s;
 }
@@ -159,24 +161,21 @@ std::optional<FloorPlane> EstimateFloor(const cv::Mat& depth_m, const PinholeCam
     }
   }
   std::vector<int> all(points.size());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  std::iota(all.begin(), all.end(), 0);
   std::mt19937 rng(kSeed);
   const auto first = BestPlane(points, all, options, rng);
   if (!first) return std::nullopt;
-  std::vector<char> taken(points.size(), 0);
-  for (int i : first->inliers) taken[static_cast<std::size_t>(i)] = 1;
+  // the second plane among the points the first leaves (both index lists are ascending)
   std::vector<int> rest;
-  for (int i : all) {
-    if (!taken[static_cast<std::size_t>(i)]) rest.push_back(i);
-  }
+  std::set_difference(all.begin(), all.end(), first->inliers.begin(), first->inliers.end(),
+                      std::back_inserter(rest));
   const auto second = BestPlane(points, rest, options, rng);
-  const FloorPlane& floor =
+  const bool second_is_floor =
       second &&
-              static_cast<double>(second->inliers.size()) >=
-                  options.min_share * static_cast<double>(first->inliers.size()) &&
-              second->plane.camera_height_m >= first->plane.camera_height_m + options.min_below_m
-          ? second->plane
-          : first->plane;
+      static_cast<double>(second->inliers.size()) >=
+          options.min_share * static_cast<double>(first->inliers.size()) &&
+      second->plane.camera_height_m >= first->plane.camera_height_m + options.min_below_m;
+  const FloorPlane& floor = second_is_floor ? second->plane : first->plane;
   const auto below = std::count_if(seen.begin(), seen.end(), [&](const Eigen::Vector3d& p) {
     return floor.HeightOf(p) <= -kBelow_m;
   });
