@@ -35,11 +35,12 @@ struct FloorPlane {
 struct FloorOptions {
   double inlier_m = 0.03;      // a level point within this of a plane supports it
   double max_tilt_deg = 30.0;  // the floor's normal is within this of the camera's up (-y)
-  double min_share =
-      0.1;  // a second, lower plane is the floor with this share of the first's support
-  double min_below_m = 0.1;  // ... when it lies at least this far below the first
-  double max_below_share =
-      0.02;             // no floor with more of the image than this 0.1 m or more below it
+  // a second plane is the floor instead of the first with min_share of its support, lying at
+  // least min_below_m below it
+  double min_share = 0.1;
+  double min_below_m = 0.1;
+  // no floor when more than this share of the sampled pixels lies 0.1 m or more below it
+  double max_below_share = 0.02;
   int iterations = 64;  // RANSAC samples per plane
   int pixel_step = 6;   // every pixel_step-th row and column of the level pixels is used
   void Validate() const;
