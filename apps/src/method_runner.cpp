@@ -3,10 +3,12 @@
 #include "method_runner.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <future>
 #include <set>
+#include <tuple>
 
 #include <opencv2/imgproc.hpp>
 
@@ -69,13 +71,50 @@ cv::Mat DrawMask(const cv::Mat& bgr, const cv::Mat& mask) {
   return out;
 }
 
+// the robots' half-width for range-aware zones: the request's, the sequence's robots', or the
+// pipeline's default (the paper also sized its zones per robot kind)
+SourceRadius ChooseSourceRadius(const dataset::Sequence& seq, const RunRequest& request) {
+  if (request.source_radius_m) {
+    const double r = *request.source_radius_m;
+    if (!(r > 0.0 && r <= 5.0)) {
+      char buffer[96];
+      std::snprintf(buffer, sizeof(buffer), "--source-radius %g: expected a half-width in (0, 5] m", r);
+      throw InputError(buffer);
+    }
+    return {r, "--source-radius"};
+  }
+  if (const auto r = SoundingSourceRadius_m(seq.Objects())) {
+    std::set<std::string> kinds;
+    for (const auto& o : seq.Objects()) {
+      if (o.emits_sound) kinds.insert(o.kind);
+    }
+    std::string names;
+    for (const auto& k : kinds) names += (names.empty() ? "" : ", ") + k;
+    return {*r, "objects.yaml: " + names};
+  }
+  return {request.pipeline.zones.source_radius_m, "default"};
+}
+
 }  // namespace
+
+std::optional<double> SoundingSourceRadius_m(const std::vector<dataset::ObjectInfo>& objects) {
+  std::optional<double> radius_m;
+  for (const auto& o : objects) {
+    const double r = 0.5 * std::hypot(o.size_m.x(), o.size_m.y());
+    if (o.emits_sound && r > 0.0 && (!radius_m || r > *radius_m)) radius_m = r;
+  }
+  return radius_m;
+}
 
 RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
                         const std::function<void(std::size_t, std::size_t)>& progress) {
   const auto& cal = seq.GetCalibration();
   const MethodSpec& method = request.method;
   const auto& frames = seq.Frames();
+  std::optional<SourceRadius> source_radius;
+  if (method.mask == MaskSource::kAdaptiveZones || method.mask == MaskSource::kDepthZones) {
+    source_radius = ChooseSourceRadius(seq, request);
+  }
   CheckInputs(seq);
   if (method.mask == MaskSource::kOracle && seq.MaskList().empty()) {
     throw InputError("method vo+oracle needs ground-truth masks (mask.txt), and '" + seq.Dir().string() +
@@ -103,8 +142,11 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
   const bool score_zones = method.UsesDoa() && !seq.MaskList().empty() && !sounding.empty();
   const bool has_masks = !seq.MaskList().empty();
 
-  FusionPipeline pipeline(method, cal.camera, cal.cam_from_array, cal.array, request.pipeline);
+  PipelineOptions options = request.pipeline;
+  if (source_radius) options.zones.source_radius_m = source_radius->radius_m;
   RunOutput out;
+  out.source_radius = source_radius;
+  FusionPipeline pipeline(method, cal.camera, cal.cam_from_array, cal.array, options);
   if (score_zones) out.zones = eval::MaskScores{};
   if (request.keep_weights && method.UsesDoa()) {
     out.weights = eval::DoaWeightMap{.method = ToString(method.doa)};
@@ -147,12 +189,19 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
         const std::size_t i = out.frames.size();
         out.frames.push_back(f.odometry);
         out.trajectory.push_back({in.t_s, f.odometry.world_from_cam});
-        if (score_zones && !ids.empty() && !f.mask.empty()) out.zones->Add(f.mask, ids, sounding);
+        std::optional<FrameTruth> truth;
         if (!ids.empty()) {
-          const auto [on_moving, counted] = eval::CountOnMovingObjects(f.odometry.inlier_px, ids);
-          out.inliers_on_moving += on_moving;
-          out.inliers_counted += counted;
+          truth.emplace();
+          std::tie(truth->inliers_on_moving, truth->inliers_counted) =
+              eval::CountOnMovingObjects(f.odometry.inlier_px, ids);
+          out.inliers_on_moving += truth->inliers_on_moving;
+          out.inliers_counted += truth->inliers_counted;
+          if (score_zones && !f.mask.empty()) {
+            truth->zones.emplace().Add(f.mask, ids, sounding);
+            out.zones->Add(*truth->zones);
+          }
         }
+        out.truth.push_back(std::move(truth));
         if (!request.masks_dir.empty() && !f.mask.empty()) {
           char name[64];
           std::snprintf(name, sizeof(name), "%.6f.png", in.t_s);
@@ -186,16 +235,26 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
 
 std::string FrameStatsCsv(const RunOutput& output) {
   std::string csv = "frame,t_s,state,features,matched,inliers,local_points,keyframe,extract_ms,"
-                    "track_ms,local_map_ms,mapping_ms,local_ba_ms,total_ms\n";
-  char line[320];
+                    "track_ms,local_map_ms,mapping_ms,local_ba_ms,total_ms,inliers_on_moving,"
+                    "sounding_px,sounding_px_masked\n";
+  char line[400];
   for (std::size_t i = 0; i < output.frames.size(); ++i) {
     const auto& r = output.frames[i];
     const auto& s = r.stats;
-    std::snprintf(line, sizeof(line), "%zu,%.6f,%s,%d,%d,%d,%d,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n", i,
+    std::snprintf(line, sizeof(line), "%zu,%.6f,%s,%d,%d,%d,%d,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,", i,
                   r.t_s, vo::ToString(r.state).c_str(), s.features, s.matched, s.inliers,
                   s.local_points, s.keyframe ? 1 : 0, s.extract_ms, s.track_ms, s.local_map_ms,
                   s.mapping_ms, s.local_ba_ms, s.total_ms);
     csv += line;
+    const FrameTruth* truth = i < output.truth.size() && output.truth[i] ? &*output.truth[i] : nullptr;
+    if (truth) csv += std::to_string(truth->inliers_on_moving);
+    csv += ',';
+    if (truth && truth->zones) {
+      csv += std::to_string(truth->zones->truth_px) + ',' + std::to_string(truth->zones->intersection_px);
+    } else {
+      csv += ',';
+    }
+    csv += '\n';
   }
   return csv;
 }

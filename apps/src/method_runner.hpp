@@ -25,11 +25,27 @@ struct RunRequest {
   std::string masks_dir;      // write each exclusion mask as PNG here (empty: no)
   bool keep_weights = false;  // keep the DOA weight map (for reports)
   std::optional<std::vector<DoaFrame>> doa;  // precomputed DOA (doa.txt peaks) instead of audio
+  std::optional<double> source_radius_m;  // half-width of the sounding robots for range-aware
+                                          // zones; unset: from objects.yaml, else the default
+};
+
+/// The source half-width the adaptive zones were widened with, and where it came from.
+struct SourceRadius {
+  double radius_m = 0.0;
+  std::string origin;  // "--source-radius", "objects.yaml: <kinds>" or "default"
+};
+
+/// What the sequence's instance masks say of one image (only for sequences with masks).
+struct FrameTruth {
+  std::size_t inliers_on_moving = 0;  // the odometry's inlier keypoints on moving objects
+  std::size_t inliers_counted = 0;    // its inlier keypoints inside the image
+  std::optional<eval::MaskScores> zones;  // the exclusion mask against sounding objects' pixels
 };
 
 struct RunOutput {
   Trajectory trajectory;                      // camera-to-world, one pose per image
   std::vector<vo::FrameResult> frames;        // per image
+  std::vector<std::optional<FrameTruth>> truth;  // per image; empty entries without a mask
   std::vector<dataset::DoaEstimate> doa;      // peaks of every DOA frame, sequence clock
   std::optional<eval::DoaWeightMap> weights;  // with keep_weights and a DOA method
   PipelineTimings timings;
@@ -37,17 +53,26 @@ struct RunOutput {
   std::size_t inliers_on_moving = 0;          // inlier keypoints on moving objects (with masks)
   std::size_t inliers_counted = 0;            // inlier keypoints checked against the masks
   cv::Mat sample_frame;                       // the middle image with its mask drawn
+  std::optional<SourceRadius> source_radius;  // methods with adaptive zones
 };
 
+/// The half-width of the widest sounding object of objects.yaml: half the diagonal of its
+/// footprint (the widest it looks from any side), so a zone widened to it covers any of the
+/// sequence's sounding robots; nullopt when no object sounds or has a size.
+std::optional<double> SoundingSourceRadius_m(const std::vector<dataset::ObjectInfo>& objects);
+
 /// Throws InputError when the method needs something the sequence lacks (audio and array for
-/// DOA methods, masks for vo+oracle), or when images, depth and calibration disagree (size, a
-/// depth scale that puts the median depth outside 0.05–20 m). `progress(done, total)` is called
+/// DOA methods, masks for vo+oracle), when images, depth and calibration disagree (size, a
+/// depth scale that puts the median depth outside 0.05–20 m), or for a source radius outside
+/// (0, 5] m. `progress(done, total)` is called
 /// after every image.
 RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
                         const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 /// CSV of per-image statistics: frame, t_s, state, features, matched, inliers, local points,
-/// keyframe and the time of every stage (ms).
+/// keyframe, the time of every stage (ms) and, from the instance masks, the inliers on moving
+/// objects and the sounding objects' pixels and how many of them the exclusion mask covers
+/// (empty cells where the sequence has no mask or the method no zones).
 std::string FrameStatsCsv(const RunOutput& output);
 
 /// doa.txt lines grouped into DOA frames (peaks only), for RunRequest::doa.

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,7 @@ struct RunArgs {
   std::string calibration;
   std::string masks;
   std::string doa;
+  std::optional<double> source_radius_m;
   bool realtime = false;
 };
 
@@ -53,6 +55,10 @@ void PrintSummary(const RunOutput& out, const std::string& method) {
     std::printf("doa: %zu frames, real-time factor %.4f (%.2f s of compute for %.2f s of audio)\n",
                 t.doa_frames, t.doa_compute_s / t.audio_duration_s, t.doa_compute_s, t.audio_duration_s);
   }
+  if (out.source_radius) {
+    std::printf("zones: sounding robots' half-width %.2f m (%s)\n", out.source_radius->radius_m,
+                out.source_radius->origin.c_str());
+  }
   if (t.dropped > 0) std::printf("realtime: %zu of %zu images dropped\n", t.dropped, t.images);
 }
 
@@ -70,7 +76,7 @@ void Run(const RunArgs& args) {
   if (!args.calibration.empty()) options.calibration = args.calibration;
   const dataset::Sequence seq = dataset::Sequence::Open(args.seq, options);
   for (const auto& w : seq.Warnings()) std::cerr << w << "\n";
-  RunRequest request{.method = method, .masks_dir = args.masks};
+  RunRequest request{.method = method, .masks_dir = args.masks, .source_radius_m = args.source_radius_m};
   request.pipeline.realtime = args.realtime;
   if (!args.doa.empty()) request.doa = DoaFramesFromEstimates(dataset::ReadDoaEstimates(args.doa));
   std::unique_ptr<ProgressBar> bar;
@@ -100,6 +106,9 @@ void RegisterRunCommand(CLI::App& app) {
   cmd->add_option("--masks", args->masks, "Folder for the exclusion mask of every image (PNG)");
   cmd->add_option("--doa", args->doa, "doa.txt to use instead of running DOA on the audio")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--source-radius", args->source_radius_m,
+                  "Half-width (m) of the sounding robots for doaslam's range-aware zones (default: "
+                  "from objects.yaml, half the widest sounding footprint's diagonal, else 0.35)");
   cmd->add_flag("--realtime", args->realtime, "Replay at sensor rate and report dropped images");
   cmd->callback([args] { Run(*args); });
 }

@@ -57,6 +57,19 @@ TEST(RunCli, UnknownMethodIsBadUsage) {
   EXPECT_TRUE(Contains(run.output, "--method")) << run.output;
 }
 
+TEST(RunCli, SourceRadiusOutsideItsRangeIsBadInput) {
+  testing::TempDir dir;
+  const auto traj = dir.Path() / "t.txt";
+  for (const std::string radius : {"0", "-0.3", "7"}) {
+    const CliRun run = Doaslam("run " + kSlice.string() + " --method doaslam --source-radius " + radius +
+                               " -o " + traj.string());
+    EXPECT_EQ(run.exit_code, 2) << run.output;
+    EXPECT_TRUE(Contains(run.output, "--source-radius " + radius + ": expected a half-width in (0, 5] m"))
+        << run.output;
+    EXPECT_FALSE(std::filesystem::exists(traj));
+  }
+}
+
 TEST(RunCli, WrongDepthScaleExitsWith2AndNamesIt) {
   testing::TempDir dir;
   const auto calib = CalibrationWith(dir, 5.0, 640);  // depth 1000x too large

@@ -5,8 +5,11 @@
 // `doaslam run`.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "doaslam/dataset/scenario.hpp"
 #include "doaslam/dataset/sequence.hpp"
@@ -94,6 +97,63 @@ TEST(SimulatedFusion, DepthRefinedZonesTakeARobotSeenFromAbove) {
   std::printf("mo4 ATE RMSE: vo %.4f m, doaslam %.4f m, doaslam+depth %.4f m\n", vo_ate_m,
               Ate_m(runs, runs.doaslam), depth_ate_m);
   EXPECT_LE(depth_ate_m, vo_ate_m / 3.0);
+}
+
+TEST(SoundingSourceRadius, IsHalfTheDiagonalOfTheWidestSoundingFootprint) {
+  const dataset::ObjectInfo spark{.id = 1, .kind = "spark-t", .size_m = {0.34, 0.28, 0.36}, .emits_sound = true};
+  dataset::ObjectInfo agv{.id = 2, .kind = "agv", .size_m = {0.9, 0.6, 0.4}, .emits_sound = false};
+  EXPECT_NEAR(*apps::SoundingSourceRadius_m({spark, agv}), 0.5 * std::hypot(0.34, 0.28), 1e-12);
+  agv.emits_sound = true;
+  EXPECT_NEAR(*apps::SoundingSourceRadius_m({spark, agv}), 0.5 * std::hypot(0.9, 0.6), 1e-12);
+  agv.size_m.setZero();  // a sounding object without a size says nothing of its width
+  EXPECT_NEAR(*apps::SoundingSourceRadius_m({agv, spark}), 0.5 * std::hypot(0.34, 0.28), 1e-12);
+  EXPECT_FALSE(apps::SoundingSourceRadius_m({agv}).has_value());
+  EXPECT_FALSE(apps::SoundingSourceRadius_m({}).has_value());
+}
+
+// doaslam sizes its zones for the sequence's robots (objects.yaml) unless told otherwise: on mo1
+// the AGV (0.9 x 0.6 m) gets wider zones than a 0.2 m source would, and they cover more of it.
+TEST(SimulatedFusion, ZonesAreSizedForTheSequencesRobots) {
+  TempDir dir;
+  dataset::Scenario scenario = dataset::BuiltinScenario("mo1");
+  scenario.duration_s = 4.0;
+  scenario.camera.width = 320;
+  scenario.camera.height = 240;
+  sim::GenerateSequence(scenario, dir.Path() / "mo1", {.num_threads = 2});
+  const auto seq = dataset::Sequence::Open(dir.Path() / "mo1");
+  const auto agv = apps::RunOnSequence(seq, {.method = ParseMethod("doaslam")});
+  const auto small = apps::RunOnSequence(seq, {.method = ParseMethod("doaslam"), .source_radius_m = 0.2});
+  ASSERT_TRUE(agv.source_radius && small.source_radius);
+  EXPECT_NEAR(agv.source_radius->radius_m, 0.5 * std::hypot(0.9, 0.6), 1e-9);
+  EXPECT_EQ(agv.source_radius->origin, "objects.yaml: agv");
+  EXPECT_EQ(small.source_radius->radius_m, 0.2);
+  EXPECT_EQ(small.source_radius->origin, "--source-radius");
+  ASSERT_TRUE(agv.zones && small.zones && agv.zones->HasRecall());
+  EXPECT_GT(agv.zones->predicted_px, small.zones->predicted_px);
+  EXPECT_GT(agv.zones->Recall(), small.zones->Recall());
+  // the per-frame statistics carry the same counts, frame by frame
+  std::istringstream csv(apps::FrameStatsCsv(agv));
+  std::string line;
+  std::getline(csv, line);
+  ASSERT_TRUE(line.ends_with(",inliers_on_moving,sounding_px,sounding_px_masked")) << line;
+  std::size_t on_moving = 0, sounding_px = 0, masked_px = 0, rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    std::vector<std::string> cells;
+    std::stringstream cells_in(line);
+    for (std::string cell; std::getline(cells_in, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 17u) << line;
+    on_moving += std::stoul(cells[14]);
+    if (cells[15].empty()) continue;  // no zones for this image
+    sounding_px += std::stoul(cells[15]);
+    masked_px += std::stoul(cells[16]);
+  }
+  EXPECT_EQ(rows, agv.frames.size());
+  EXPECT_EQ(on_moving, agv.inliers_on_moving);
+  EXPECT_EQ(sounding_px, agv.zones->truth_px);
+  EXPECT_EQ(masked_px, agv.zones->intersection_px);
+  // the methods without adaptive zones do not use it
+  EXPECT_FALSE(apps::RunOnSequence(seq, {.method = ParseMethod("vo+doa")}).source_radius.has_value());
 }
 
 // The sp scenarios are left out: their five Spark-T robots sound at once and the localiser finds

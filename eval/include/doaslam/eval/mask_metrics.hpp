@@ -26,6 +26,13 @@ struct MaskScores {
   /// Adds one frame: `predicted` is CV_8U (non-zero = masked), `instance_ids` CV_16U (mask/*.png);
   /// pixels whose id is in `target_ids` are the truth. Throws InputError on size or type mismatch.
   void Add(const cv::Mat& predicted, const cv::Mat& instance_ids, const std::set<int>& target_ids);
+  /// Adds the counts of other frames.
+  void Add(const MaskScores& other) {
+    predicted_px += other.predicted_px;
+    truth_px += other.truth_px;
+    intersection_px += other.intersection_px;
+    union_px += other.union_px;
+  }
 };
 
 /// Share of `points_px` (e.g. the odometry's inlier keypoints) that lie on a moving object
