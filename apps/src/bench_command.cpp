@@ -158,6 +158,7 @@ struct MethodRun {
 
 MethodRun RunMethod(const dataset::Sequence& seq, const std::string& method) {
   RunRequest request{.method = ParseMethod(method)};
+  request.pipeline.doa_warmup_s = 0.0;  // every image through the odometry: the steady-state rate
   std::unique_ptr<ProgressBar> bar;
   const double thread0_s = ThreadCpu_s(), process0_s = ProcessCpu_s();
   MethodRun run{.out = RunOnSequence(seq, request, [&](std::size_t done, std::size_t total) {

@@ -188,7 +188,9 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
   const auto on_frame = [&](const RgbdInput& in, const PipelineFrame& f) {
         const std::size_t i = out.frames.size();
         out.frames.push_back(f.odometry);
-        out.trajectory.push_back({in.t_s, f.odometry.world_from_cam});
+        if (f.odometry.state != vo::TrackingState::kNotInitialised) {
+          out.trajectory.push_back({in.t_s, f.odometry.world_from_cam});
+        }
         std::optional<FrameTruth> truth;
         if (!ids.empty()) {
           truth.emplace();
@@ -218,11 +220,11 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
         }
       };
   const double interval_s = MedianInterval_s(frames);
+  const double audio_start_s = seq.AudioStart() ? seq.AudioStart()->t_first_sample_s : 0.0;
   out.timings = request.doa
-                    ? pipeline.RunWithDoa(*request.doa, interval_s, next_image, on_frame)
-                    : pipeline.Run(audio ? &*audio : nullptr,
-                                   seq.AudioStart() ? seq.AudioStart()->t_first_sample_s : 0.0,
-                                   interval_s, next_image, on_frame, on_doa);
+                    ? pipeline.RunWithDoa(*request.doa, audio_start_s, interval_s, next_image, on_frame)
+                    : pipeline.Run(audio ? &*audio : nullptr, audio_start_s, interval_s, next_image,
+                                   on_frame, on_doa);
   if (out.weights && !weight_columns.empty()) {
     const auto rows = weight_columns.front().size();
     out.weights->weights.resize(rows, static_cast<Eigen::Index>(weight_columns.size()));

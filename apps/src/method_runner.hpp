@@ -43,7 +43,8 @@ struct FrameTruth {
 };
 
 struct RunOutput {
-  Trajectory trajectory;                      // camera-to-world, one pose per image
+  Trajectory trajectory;                      // camera-to-world, one pose per image from the
+                                              // odometry's initialisation on
   std::vector<vo::FrameResult> frames;        // per image
   std::vector<std::optional<FrameTruth>> truth;  // per image; empty entries without a mask
   std::vector<dataset::DoaEstimate> doa;      // peaks of every DOA frame, sequence clock

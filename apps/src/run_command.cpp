@@ -36,21 +36,25 @@ struct RunArgs {
 };
 
 void PrintSummary(const RunOutput& out, const std::string& method) {
-  int lost = 0, relocalised = 0, keyframes = 0;
+  int lost = 0, relocalised = 0, keyframes = 0, not_initialised = 0;
   std::vector<double> ms;
   for (const auto& r : out.frames) {
     lost += r.state == vo::TrackingState::kLost;
     relocalised += r.state == vo::TrackingState::kRelocalised;
+    not_initialised += r.state == vo::TrackingState::kNotInitialised;
     keyframes += r.stats.keyframe;
-    ms.push_back(r.stats.total_ms);
+    if (r.stats.total_ms > 0.0) ms.push_back(r.stats.total_ms);  // the odometry ran on it
   }
-  std::nth_element(ms.begin(), ms.begin() + static_cast<long>(ms.size() / 2), ms.end());
-  const double median_ms = ms[ms.size() / 2];
   const auto& t = out.timings;
-  std::printf("%s: frames %zu, lost %d, relocalised %d, keyframes %d; odometry median %.2f ms/frame "
-              "(%.1f fps on one thread, without image decoding); whole run %.1f frames/s\n",
-              method.c_str(), out.frames.size(), lost, relocalised, keyframes, median_ms,
-              1000.0 / median_ms, static_cast<double>(out.frames.size()) / t.wall_s);
+  std::printf("%s: frames %zu, not initialised %d, lost %d, relocalised %d, keyframes %d", method.c_str(),
+              out.frames.size(), not_initialised, lost, relocalised, keyframes);
+  if (!ms.empty()) {
+    std::nth_element(ms.begin(), ms.begin() + static_cast<long>(ms.size() / 2), ms.end());
+    const double median_ms = ms[ms.size() / 2];
+    std::printf("; odometry median %.2f ms/frame (%.1f fps on one thread, without image decoding)",
+                median_ms, 1000.0 / median_ms);
+  }
+  std::printf("; whole run %.1f frames/s\n", static_cast<double>(out.frames.size()) / t.wall_s);
   if (t.audio_duration_s > 0) {
     std::printf("doa: %zu frames, real-time factor %.4f (%.2f s of compute for %.2f s of audio)\n",
                 t.doa_frames, t.doa_compute_s / t.audio_duration_s, t.doa_compute_s, t.audio_duration_s);

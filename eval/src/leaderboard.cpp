@@ -58,7 +58,7 @@ std::string Header(const std::string& first, const std::vector<std::string>& col
 std::string LeaderboardCsv(const std::vector<MethodResult>& results) {
   std::string csv =
       "sequence,method,status,ate_rmse_m,ate_mean_m,ate_median_m,ate_max_m,rpe_trans_rmse_m,"
-      "rpe_rot_rmse_deg,frames,lost_frames,vo_fps,pipeline_fps,doa_realtime_factor,doa_mae_deg,"
+      "rpe_rot_rmse_deg,frames,lost_frames,uninitialised_frames,vo_fps,pipeline_fps,doa_realtime_factor,doa_mae_deg,"
       "doa_miss_rate,doa_false_alarm_rate,zone_precision,zone_recall,zone_iou,"
       "moving_inlier_share\n";
   for (const auto& r : results) {
@@ -70,7 +70,8 @@ std::string LeaderboardCsv(const std::vector<MethodResult>& results) {
     csv += Opt(r.ate_m, stat([](const auto& s) { return s.max; })) + ",";
     csv += Opt(r.rpe_trans_m, stat([](const auto& s) { return s.rmse; })) + ",";
     csv += Opt(r.rpe_rot_deg, stat([](const auto& s) { return s.rmse; })) + ",";
-    csv += std::to_string(r.frames) + "," + std::to_string(r.lost_frames) + ",";
+    csv += std::to_string(r.frames) + "," + std::to_string(r.lost_frames) + "," +
+           std::to_string(r.uninitialised_frames) + ",";
     csv += Num(r.vo_fps) + "," + Num(r.pipeline_fps) + ",";
     csv += (r.doa ? Num(r.doa_realtime_factor) : std::string()) + ",";
     const bool has_mae = r.doa && r.doa->matched > 0;
@@ -115,22 +116,25 @@ std::string LeaderboardMarkdown(const std::vector<MethodResult>& results,
 
   // speed per method: median over the sequences it ran on
   md += "\n### Speed (median over sequences)\n\n| method | VO frames/s (1 thread) | pipeline "
-        "frames/s | DOA real-time factor | lost frames |\n|---|---:|---:|---:|---:|\n";
+        "frames/s | DOA real-time factor | lost frames | frames before initialisation |\n"
+        "|---|---:|---:|---:|---:|---:|\n";
   for (const auto& m : methods) {
     std::vector<double> vo, pipe, rtf;
-    std::size_t lost = 0, frames = 0;
+    std::size_t lost = 0, uninitialised = 0, frames = 0;
     for (const auto& r : results) {
       if (r.method != m || !r.failure.empty()) continue;
       vo.push_back(r.vo_fps);
       pipe.push_back(r.pipeline_fps);
       if (r.doa) rtf.push_back(r.doa_realtime_factor);
       lost += r.lost_frames;
+      uninitialised += r.uninitialised_frames;
       frames += r.frames;
     }
     if (vo.empty()) continue;
     md += "| " + m + " | " + Num(Median(vo), "%.1f") + " | " + Num(Median(pipe), "%.1f") + " | " +
           (rtf.empty() ? std::string("–") : Num(Median(rtf), "%.4f")) + " | " +
-          std::to_string(lost) + " / " + std::to_string(frames) + " |\n";
+          std::to_string(lost) + " / " + std::to_string(frames) + " | " + std::to_string(uninitialised) +
+          " / " + std::to_string(frames) + " |\n";
   }
 
   // DOA metrics per method that produces DOA, mean over sequences

@@ -40,6 +40,7 @@ void PipelineOptions::Validate() const {
   DOASLAM_CHECK_OPTION(kOwner, fixed_half_width_deg, fixed_half_width_deg > 0 && fixed_half_width_deg <= 90);
   DOASLAM_CHECK_OPTION(kOwner, audio_chunk_samples, audio_chunk_samples > 0);
   DOASLAM_CHECK_OPTION(kOwner, queue_frames, queue_frames >= 2);
+  DOASLAM_CHECK_OPTION(kOwner, doa_warmup_s, doa_warmup_s >= 0 && doa_warmup_s <= 60);
 }
 
 FusionPipeline::FusionPipeline(const MethodSpec& method, const PinholeCamera& camera,
@@ -69,10 +70,11 @@ PipelineTimings FusionPipeline::Run(const AudioSignal* audio, double audio_start
   return Execute(audio, audio_start_s, nullptr, image_interval_s, next_image, on_frame, on_doa);
 }
 
-PipelineTimings FusionPipeline::RunWithDoa(const std::vector<DoaFrame>& doa_frames, double image_interval_s,
+PipelineTimings FusionPipeline::RunWithDoa(const std::vector<DoaFrame>& doa_frames, double audio_start_s,
+                                           double image_interval_s,
                                            const std::function<bool(RgbdInput&)>& next_image,
                                            const std::function<void(const RgbdInput&, const PipelineFrame&)>& on_frame) {
-  return Execute(nullptr, 0.0, &doa_frames, image_interval_s, next_image, on_frame, {});
+  return Execute(nullptr, audio_start_s, &doa_frames, image_interval_s, next_image, on_frame, {});
 }
 
 PipelineTimings FusionPipeline::Execute(const AudioSignal* audio, double audio_start_s,
@@ -201,9 +203,14 @@ PipelineTimings FusionPipeline::Execute(const AudioSignal* audio, double audio_s
         if (input.oracle_mask.empty()) throw InputError("vo+oracle needs a ground-truth mask for every image");
         out.mask = input.oracle_mask;
       }
-      const auto t0 = Clock::now();
-      out.odometry = odometry.Track(input.image, input.depth_m, input.t_s, out.mask);
-      timings.vo_compute_s += Seconds(Clock::now() - t0);
+      if (uses_doa && input.t_s < audio_start_s + options_.doa_warmup_s) {
+        out.odometry.t_s = input.t_s;
+        out.odometry.state = vo::TrackingState::kNotInitialised;
+      } else {
+        const auto t0 = Clock::now();
+        out.odometry = odometry.Track(input.image, input.depth_m, input.t_s, out.mask);
+        timings.vo_compute_s += Seconds(Clock::now() - t0);
+      }
       last = out.odometry;
       on_frame(input, out);
     }

@@ -26,6 +26,7 @@ std::string ToString(TrackingState state) {
     case TrackingState::kTracked: return "tracked";
     case TrackingState::kLost: return "lost";
     case TrackingState::kRelocalised: return "relocalised";
+    case TrackingState::kNotInitialised: return "not-initialised";
   }
   return "lost";
 }
@@ -90,6 +91,7 @@ FrameResult RgbdOdometry::Track(const cv::Mat& image, const cv::Mat& depth_m, do
 
   // initialisation: the first frame with enough features with depth is the world frame (§1.3)
   if (!initialised_) {
+    result.state = TrackingState::kNotInitialised;
     int with_depth = 0;
     for (double z : frame.depth_m) with_depth += z > 0.0 ? 1 : 0;
     if (with_depth >= options_.min_init_features) {

@@ -44,12 +44,12 @@ struct MethodRun {
 };
 
 MethodRun RunMethod(const std::string& method, const PipelineOptions& options = {}, bool with_audio = true,
-              bool with_oracle = true, int frames = kFrames) {
+                    bool with_oracle = true, int frames = kFrames, double audio_start_s = 0.0) {
   FusionPipeline pipeline(ParseMethod(method), kCam, AzureKinectCamFromArray(), AzureKinectArray(), options);
   int next = 0;
   MethodRun run;
   run.timings = pipeline.Run(
-      with_audio ? &Data().audio : nullptr, 0.0, 1.0 / 30.0,
+      with_audio ? &Data().audio : nullptr, audio_start_s, 1.0 / 30.0,
       [&](RgbdInput& in) {
         if (next >= frames) return false;
         in.t_s = next / 30.0;
@@ -67,12 +67,20 @@ MethodRun RunMethod(const std::string& method, const PipelineOptions& options = 
   return run;
 }
 
+std::size_t FirstPose(const MethodRun& run) {
+  std::size_t k = 0;
+  while (k < run.frames.size() && run.frames[k].odometry.state == vo::TrackingState::kNotInitialised) ++k;
+  return k;
+}
+
 double PathError_m(const MethodRun& run) {
-  // poses relative to the first frame against the rendered path
+  // poses relative to the first one against the rendered path
   double worst = 0.0;
-  const Eigen::Isometry3d first_est = run.frames.front().odometry.world_from_cam;
-  const Eigen::Isometry3d first_gt = test::SyntheticPath(0);
-  for (std::size_t k = 0; k < run.frames.size(); ++k) {
+  const std::size_t first = FirstPose(run);
+  if (first == run.frames.size()) return 1e9;
+  const Eigen::Isometry3d first_est = run.frames[first].odometry.world_from_cam;
+  const Eigen::Isometry3d first_gt = test::SyntheticPath(static_cast<int>(first));
+  for (std::size_t k = first; k < run.frames.size(); ++k) {
     const Eigen::Vector3d est = (first_est.inverse() * run.frames[k].odometry.world_from_cam).translation();
     const Eigen::Vector3d gt = (first_gt.inverse() * test::SyntheticPath(static_cast<int>(k))).translation();
     worst = std::max(worst, (est - gt).norm());
@@ -98,6 +106,42 @@ TEST(FusionPipeline, DoaslamMasksTheSourceDirectionAndTracks) {
   EXPECT_LT(PathError_m(run), 0.02);
   EXPECT_GT(run.timings.doa_compute_s, 0.0);
   EXPECT_NEAR(run.timings.audio_duration_s, 1.5, 1e-9);
+}
+
+// The odometry of a DOA method starts doa_warmup_s after the first audio sample, with the
+// source already masked: no image before it gets a pose or costs odometry time.
+TEST(FusionPipeline, DoaMethodsStartTheOdometryAfterTheLocalisersWarmUp) {
+  for (const double audio_start_s : {0.0, 0.3}) {
+    const MethodRun run = RunMethod("doaslam", {}, true, true, kFrames, audio_start_s);
+    const std::size_t first = FirstPose(run);
+    // 0.8 s after the audio start, at 30 Hz (images at k / 30 s)
+    EXPECT_EQ(first, static_cast<std::size_t>(std::ceil((audio_start_s + 0.8) * 30.0 - 1e-9))) << audio_start_s;
+    ASSERT_LT(first, run.frames.size());
+    for (std::size_t k = 0; k < first; ++k) {
+      EXPECT_EQ(run.frames[k].odometry.stats.total_ms, 0.0);
+      EXPECT_FALSE(run.frames[k].mask.empty()) << "the zones are computed from the first image on";
+    }
+    EXPECT_EQ(run.frames[first].odometry.state, vo::TrackingState::kTracked);
+    EXPECT_TRUE(run.frames[first].odometry.stats.keyframe);
+    EXPECT_NE(cv::countNonZero(run.frames[first].mask), 0) << "the first keyframe is masked";
+    EXPECT_LT(PathError_m(run), 0.02);
+  }
+  // without DOA the odometry starts on the first image; with no warm-up a DOA method does too
+  EXPECT_EQ(FirstPose(RunMethod("vo", {}, false)), 0u);
+  PipelineOptions options;
+  options.doa_warmup_s = 0.0;
+  EXPECT_EQ(FirstPose(RunMethod("doaslam", options, true, true, 3)), 0u);
+  options.doa_warmup_s = -0.1;
+  EXPECT_THROW(
+      {
+        try {
+          RunMethod("doaslam", options);
+        } catch (const ConfigError& e) {
+          EXPECT_NE(std::string(e.what()).find("doa_warmup_s"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      ConfigError);
 }
 
 TEST(FusionPipeline, FixedZonesHaveTheConfiguredWidth) {

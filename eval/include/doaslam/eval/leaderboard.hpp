@@ -25,6 +25,7 @@ struct MethodResult {
   std::optional<DoaMetrics> doa;              // gate 30 deg
   std::size_t frames = 0;                     // images processed
   std::size_t lost_frames = 0;                // images whose tracking was lost
+  std::size_t uninitialised_frames = 0;       // images before the odometry started (no pose)
   double vo_fps = 0.0;                        // images per second of odometry time, one thread
   double pipeline_fps = 0.0;                  // images per wall-clock second of the whole run
   double doa_realtime_factor = 0.0;           // DOA compute time / audio duration (0 = no DOA)

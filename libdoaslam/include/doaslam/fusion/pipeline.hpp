@@ -34,6 +34,11 @@ struct PipelineOptions {
   double fixed_half_width_deg = 10.0;  // half-width of the vo+doa zones
   vo::RgbdOdometryOptions odometry;  // RGB-D odometry
   DoaAssociation association = DoaAssociation::kUnion;  // DOA frames per image
+  // DOA methods start the odometry this long after the first audio sample: the localiser's noise
+  // floor (DprtfOptions::warmup_frames) and mixture weights, starting uniform, take that long to
+  // show a source (first detections on the built-in suite 0.64-0.86 s), and a map begun earlier
+  // keeps points on the robots it could not yet mask; images before are kNotInitialised
+  double doa_warmup_s = 0.8;
   int audio_chunk_samples = 1024; // samples pushed to the localiser per step
   int queue_frames = 256;         // capacity of the DOA -> vision queue, frames
   bool realtime = false;          // replay at sensor rate; images the vision thread is late for are dropped
@@ -82,8 +87,10 @@ class FusionPipeline {
                       const std::function<void(const DoaFrame&)>& on_doa = {});
 
   /// As Run, with DOA frames computed earlier (t_s on the sequence clock, sorted; weights of the
-  /// grid size, or empty for peaks only) in place of the audio thread's localiser.
-  PipelineTimings RunWithDoa(const std::vector<DoaFrame>& doa_frames, double image_interval_s,
+  /// grid size, or empty for peaks only) in place of the audio thread's localiser; the odometry
+  /// waits doa_warmup_s after audio_start_s as in Run.
+  PipelineTimings RunWithDoa(const std::vector<DoaFrame>& doa_frames, double audio_start_s,
+                             double image_interval_s,
                              const std::function<bool(RgbdInput&)>& next_image,
                              const std::function<void(const RgbdInput&, const PipelineFrame&)>& on_frame);
 

@@ -17,8 +17,10 @@
 
 namespace doaslam::vo {
 
-enum class TrackingState { kTracked, kLost, kRelocalised };
-std::string ToString(TrackingState state);  // "tracked" | "lost" | "relocalised"
+// kNotInitialised: no world frame yet (too few features with depth, or the caller has not
+// started the odometry), so no pose
+enum class TrackingState { kTracked, kLost, kRelocalised, kNotInitialised };
+std::string ToString(TrackingState state);  // "tracked" | "lost" | "relocalised" | "not-initialised"
 
 /// RGB-D odometry settings; defaults follow ORB-SLAM2's TUM configuration (vo.md §1).
 struct RgbdOdometryOptions {
@@ -73,8 +75,9 @@ struct FrameResult {
 /// vo.md §1–2). Per frame: constant-velocity prediction, projection matching of the last frame's
 /// points, a PnP RANSAC consensus on those matches, pose-only optimisation, then the same against
 /// the local map of the last keyframes; the last keyframe by descriptors when the motion model
-/// fails. The first frame with enough features defines the world frame. Every call returns a
-/// pose; when tracking fails the pose is the constant-velocity prediction and state is kLost.
+/// fails. The first frame with enough features defines the world frame; frames before it are
+/// kNotInitialised (identity, not a pose). Afterwards every call returns a pose; when tracking
+/// fails the pose is the constant-velocity prediction and state is kLost.
 class RgbdOdometry {
  public:
   /// Throws ConfigError for invalid options or camera.
