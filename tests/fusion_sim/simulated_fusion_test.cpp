@@ -65,7 +65,8 @@ class SimulatedFusionTest : public ::testing::TestWithParam<std::string> {};
 // The claims of issue 7 on one simulation (ctest runs every case in its own process):
 // - the zones cover >= 80 % of the pixels of sounding robots (summed over the images);
 // - the share of VO inlier features on moving objects with doaslam is <= 1/4 of vo's;
-// - doaslam+depth's ATE is at most a third of vo's (the paper's headline ratio).
+// - doaslam's ATE is below vo's, and doaslam+depth's at most a third of it (the paper's headline
+//   ratio).
 TEST_P(SimulatedFusionTest, ZonesCoverSoundingRobotsAndCutTheirInliersToAQuarter) {
   const Runs runs = RunScenario(GetParam());
   ASSERT_TRUE(runs.doaslam.zones.has_value());
@@ -81,9 +82,11 @@ TEST_P(SimulatedFusionTest, ZonesCoverSoundingRobotsAndCutTheirInliersToAQuarter
   EXPECT_LE(doaslam_share, 0.25 * vo_share) << "vo " << vo_share << ", doaslam " << doaslam_share;
 
   // the robot drags plain VO; the depth-refined zones remove it and keep the background
-  const double vo_ate_m = Ate_m(runs, runs.vo), depth_ate_m = Ate_m(runs, runs.doaslam_depth);
-  std::printf("ATE RMSE: vo %.4f m, doaslam %.4f m, doaslam+depth %.4f m\n", vo_ate_m,
-              Ate_m(runs, runs.doaslam), depth_ate_m);
+  const double vo_ate_m = Ate_m(runs, runs.vo), doaslam_ate_m = Ate_m(runs, runs.doaslam);
+  const double depth_ate_m = Ate_m(runs, runs.doaslam_depth);
+  std::printf("ATE RMSE: vo %.4f m, doaslam %.4f m, doaslam+depth %.4f m\n", vo_ate_m, doaslam_ate_m,
+              depth_ate_m);
+  EXPECT_LT(doaslam_ate_m, vo_ate_m);
   EXPECT_LE(depth_ate_m, vo_ate_m / 3.0);
 }
 
@@ -93,9 +96,11 @@ TEST_P(SimulatedFusionTest, ZonesCoverSoundingRobotsAndCutTheirInliersToAQuarter
 // before the floor plane).
 TEST(SimulatedFusion, DepthRefinedZonesTakeARobotSeenFromAbove) {
   const Runs runs = RunScenario("mo4", 20.0);
-  const double vo_ate_m = Ate_m(runs, runs.vo), depth_ate_m = Ate_m(runs, runs.doaslam_depth);
+  const double vo_ate_m = Ate_m(runs, runs.vo), doaslam_ate_m = Ate_m(runs, runs.doaslam);
+  const double depth_ate_m = Ate_m(runs, runs.doaslam_depth);
   std::printf("mo4 ATE RMSE: vo %.4f m, doaslam %.4f m, doaslam+depth %.4f m\n", vo_ate_m,
-              Ate_m(runs, runs.doaslam), depth_ate_m);
+              doaslam_ate_m, depth_ate_m);
+  EXPECT_LT(doaslam_ate_m, vo_ate_m);
   EXPECT_LE(depth_ate_m, vo_ate_m / 3.0);
 }
 
