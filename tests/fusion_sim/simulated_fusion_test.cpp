@@ -104,6 +104,38 @@ TEST(SimulatedFusion, DepthRefinedZonesTakeARobotSeenFromAbove) {
   EXPECT_LE(depth_ate_m, vo_ate_m / 3.0);
 }
 
+// DOA methods start the odometry 0.8 s after the first audio sample: the images before have no
+// pose in the trajectory, whether the DOA is computed on the audio or read back from doa.txt.
+TEST(SimulatedFusion, DoaMethodsHaveNoPoseBeforeTheLocalisersWarmUp) {
+  TempDir dir;
+  dataset::Scenario scenario = dataset::BuiltinScenario("mo3");
+  scenario.duration_s = 2.0;
+  scenario.camera.width = 320;
+  scenario.camera.height = 240;
+  sim::GenerateSequence(scenario, dir.Path() / "mo3", {.num_threads = 2});
+  const auto seq = dataset::Sequence::Open(dir.Path() / "mo3");
+  ASSERT_TRUE(seq.AudioStart().has_value());
+  const double start_s = seq.AudioStart()->t_first_sample_s + PipelineOptions{}.doa_warmup_s;
+  const auto vo = apps::RunOnSequence(seq, {.method = ParseMethod("vo")});
+  const auto doaslam = apps::RunOnSequence(seq, {.method = ParseMethod("doaslam")});
+  const auto replayed = apps::RunOnSequence(
+      seq, {.method = ParseMethod("doaslam"), .doa = apps::DoaFramesFromEstimates(doaslam.doa)});
+  EXPECT_EQ(vo.trajectory.size(), seq.Frames().size());
+  for (const auto* out : {&doaslam, &replayed}) {
+    ASSERT_EQ(out->frames.size(), seq.Frames().size());
+    ASSERT_FALSE(out->trajectory.empty());
+    EXPECT_GE(out->trajectory.front().t_s, start_s - 1e-9);
+    std::size_t before = 0;
+    for (const auto& f : out->frames) before += f.t_s < start_s - 1e-9;
+    EXPECT_GT(before, 0u);
+    EXPECT_EQ(out->trajectory.size(), seq.Frames().size() - before);
+    for (std::size_t k = 0; k < before; ++k) {
+      EXPECT_EQ(out->frames[k].state, vo::TrackingState::kNotInitialised);
+    }
+    EXPECT_EQ(out->frames[before].state, vo::TrackingState::kTracked);
+  }
+}
+
 TEST(SoundingSourceRadius, IsHalfTheDiagonalOfTheWidestSoundingFootprint) {
   const dataset::ObjectInfo spark{.id = 1, .kind = "spark-t", .size_m = {0.34, 0.28, 0.36}, .emits_sound = true};
   dataset::ObjectInfo agv{.id = 2, .kind = "agv", .size_m = {0.9, 0.6, 0.4}, .emits_sound = false};

@@ -91,6 +91,27 @@ TEST(SyntheticSceneVo, TracksWithAnExclusionMaskAndKeepsNoFeatureInIt) {
   }
 }
 
+// A full-height band over the left 75 % of the first image (the cap of doaslam's bands) leaves the
+// extractor a quarter of the view: the features needed to initialise shrink with it, so the world
+// frame is the first image and tracking holds; an odometry asking for more than the band leaves
+// does not start.
+TEST(SyntheticSceneVo, InitialisesOnTheFirstImageBehindAWideMask) {
+  cv::Mat band(480, 640, CV_8UC1, cv::Scalar(0));
+  band.colRange(0, 480).setTo(255);
+  const RgbdOdometryOptions options{.min_init_features = 1000};
+  const auto& first = Frames()[0];
+  const OrbFeatures f = OrbExtractor(options.orb).Extract(first.gray, band);
+  std::printf("features outside the band: %zu of %d\n", f.keypoints.size(), options.orb.num_features);
+  ASSERT_LT(f.keypoints.size(), 1000u) << "the band must leave fewer than min_init_features";
+  const VoRun run = RunVo(band, options);
+  EXPECT_EQ(run.results.front().state, TrackingState::kTracked);
+  EXPECT_TRUE(run.results.front().stats.keyframe);
+  for (const auto& r : run.results) EXPECT_NE(r.state, TrackingState::kLost) << r.t_s;
+  EXPECT_LE(eval::ComputeAte(run.truth, run.estimate).translation_m.rmse, 0.015);
+  const VoRun strict = RunVoMasked([&](int) { return band; }, RgbdOdometryOptions{.min_init_features = 8 * 1000});
+  EXPECT_EQ(strict.results.front().state, TrackingState::kNotInitialised);
+}
+
 // A sound zone that jumps from one robot to another leaves the odometry a different part of the
 // view from one frame to the next: after 10 frames that see everything, the exclusion mask swaps
 // every 15 frames between the left and the right 60 % of the image, so the new frame shares no

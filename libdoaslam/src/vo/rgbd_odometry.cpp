@@ -3,7 +3,9 @@
 // Per-frame tracking loop and keyframe policy after ORB-SLAM2 Tracking::Track (vo.md §1.4, §1.6).
 #include "doaslam/vo/rgbd_odometry.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include <opencv2/imgproc.hpp>
 
@@ -89,12 +91,16 @@ FrameResult RgbdOdometry::Track(const cv::Mat& image, const cv::Mat& depth_m, do
   result.stats.features = static_cast<int>(frame.Size());
   result.stats.extract_ms = Ms(t0, t1);
 
-  // initialisation: the first frame with enough features with depth is the world frame (§1.3)
+  // initialisation: the first frame with enough features with depth is the world frame (§1.3);
+  // an exclusion mask leaves only part of the image, and the count needed shrinks with it
   if (!initialised_) {
     result.state = TrackingState::kNotInitialised;
     int with_depth = 0;
     for (double z : frame.depth_m) with_depth += z > 0.0 ? 1 : 0;
-    if (with_depth >= options_.min_init_features) {
+    const double free_share =
+        exclusion_mask.empty() ? 1.0 : 1.0 - cv::countNonZero(exclusion_mask) / static_cast<double>(size.area());
+    const int needed = static_cast<int>(std::ceil(std::max(free_share, 0.2) * options_.min_init_features));
+    if (with_depth >= needed) {
       Tracked tracked;
       tracked.point_of_kp.assign(frame.Size(), -1);
       InsertKeyframe(frame, tracked);

@@ -30,7 +30,8 @@ struct RgbdOdometryOptions {
   bool local_ba = false;                  // windowed BA at every new keyframe (measured: no gain)
   double virtual_baseline_m = 0.0773;     // bf / fx (ORB-SLAM2 TUM bf = 40 px m at fx 517)
   double close_depth_m = 3.09;            // ThDepth: close/far split (40 baselines)
-  int min_init_features = 500;            // keypoints with depth needed to initialise
+  int min_init_features = 500;            // keypoints with depth needed to initialise, times the
+                                          // share of the image outside the exclusion mask (>= 0.2)
   double motion_radius_px = 15.0;         // motion-model search radius at level 0 (RGB-D th)
   int min_motion_matches = 20;            // below this the motion search retries at 2x radius
   double local_radius_px = 3.0;           // local-map search radius factor (RGB-D th)
