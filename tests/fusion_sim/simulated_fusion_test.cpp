@@ -35,17 +35,22 @@ struct Runs {
   Trajectory groundtruth;
 };
 
+// the built-in scenario `name`, simulated at `duration_s` and width x height into `dir`
+dataset::Sequence Simulate(const TempDir& dir, const std::string& name, double duration_s,
+                           int width = kWidth_px, int height = kHeight_px) {
+  dataset::Scenario scenario = dataset::BuiltinScenario(name);
+  scenario.duration_s = duration_s;
+  scenario.camera.width = width;
+  scenario.camera.height = height;
+  dataset::ValidateScenario(scenario);
+  sim::GenerateSequence(scenario, dir.Path() / name, {.num_threads = 2});
+  return dataset::Sequence::Open(dir.Path() / name);
+}
+
 // simulates the scenario at `duration_s` and the test's size, then runs the three methods on it
 Runs RunScenario(const std::string& name, double duration_s = kDuration_s) {
   TempDir dir;
-  dataset::Scenario scenario = dataset::BuiltinScenario(name);
-  scenario.duration_s = duration_s;
-  scenario.camera.width = kWidth_px;
-  scenario.camera.height = kHeight_px;
-  dataset::ValidateScenario(scenario);
-  const auto seq_dir = dir.Path() / name;
-  sim::GenerateSequence(scenario, seq_dir, {.num_threads = 2});
-  const auto seq = dataset::Sequence::Open(seq_dir);
+  const auto seq = Simulate(dir, name, duration_s);
   return {.vo = apps::RunOnSequence(seq, {.method = ParseMethod("vo")}),
           .doaslam = apps::RunOnSequence(seq, {.method = ParseMethod("doaslam")}),
           .doaslam_depth = apps::RunOnSequence(seq, {.method = ParseMethod("doaslam+depth")}),
@@ -108,12 +113,7 @@ TEST(SimulatedFusion, DepthRefinedZonesTakeARobotSeenFromAbove) {
 // pose in the trajectory, whether the DOA is computed on the audio or read back from doa.txt.
 TEST(SimulatedFusion, DoaMethodsHaveNoPoseBeforeTheLocalisersWarmUp) {
   TempDir dir;
-  dataset::Scenario scenario = dataset::BuiltinScenario("mo3");
-  scenario.duration_s = 2.0;
-  scenario.camera.width = 320;
-  scenario.camera.height = 240;
-  sim::GenerateSequence(scenario, dir.Path() / "mo3", {.num_threads = 2});
-  const auto seq = dataset::Sequence::Open(dir.Path() / "mo3");
+  const auto seq = Simulate(dir, "mo3", 2.0, 320, 240);
   ASSERT_TRUE(seq.AudioStart().has_value());
   const double start_s = seq.AudioStart()->t_first_sample_s + PipelineOptions{}.doa_warmup_s;
   const auto vo = apps::RunOnSequence(seq, {.method = ParseMethod("vo")});
@@ -152,12 +152,7 @@ TEST(SoundingSourceRadius, IsHalfTheDiagonalOfTheWidestSoundingFootprint) {
 // the AGV (0.9 x 0.6 m) gets wider zones than a 0.2 m source would, and they cover more of it.
 TEST(SimulatedFusion, ZonesAreSizedForTheSequencesRobots) {
   TempDir dir;
-  dataset::Scenario scenario = dataset::BuiltinScenario("mo1");
-  scenario.duration_s = 4.0;
-  scenario.camera.width = 320;
-  scenario.camera.height = 240;
-  sim::GenerateSequence(scenario, dir.Path() / "mo1", {.num_threads = 2});
-  const auto seq = dataset::Sequence::Open(dir.Path() / "mo1");
+  const auto seq = Simulate(dir, "mo1", 4.0, 320, 240);
   const auto agv = apps::RunOnSequence(seq, {.method = ParseMethod("doaslam")});
   const auto small = apps::RunOnSequence(seq, {.method = ParseMethod("doaslam"), .source_radius_m = 0.2});
   ASSERT_TRUE(agv.source_radius && small.source_radius);
