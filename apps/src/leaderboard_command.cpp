@@ -192,9 +192,9 @@ eval::MethodResult Score(const Task& task, const CachedRun& run, const dataset::
   }
   r.frames = run.info["frames"];
   r.lost_frames = run.info["lost"];
-  r.uninitialised_frames = run.info.value("uninitialised", std::size_t{0});
+  r.uninitialised_frames = run.info["uninitialised"];
   const double vo_s = run.info["vo_s"], wall_s = run.info["wall_s"];
-  const std::size_t odometry_frames = run.info.value("odometry_frames", r.frames);
+  const std::size_t odometry_frames = run.info["odometry_frames"];
   r.vo_fps = vo_s > 0 ? static_cast<double>(odometry_frames) / vo_s : 0.0;
   r.pipeline_fps = wall_s > 0 ? static_cast<double>(r.frames) / wall_s : 0.0;
   if (seq.GroundTruth() && run.trajectory.size() >= 3) {

@@ -58,9 +58,9 @@ std::string Header(const std::string& first, const std::vector<std::string>& col
 std::string LeaderboardCsv(const std::vector<MethodResult>& results) {
   std::string csv =
       "sequence,method,status,ate_rmse_m,ate_mean_m,ate_median_m,ate_max_m,rpe_trans_rmse_m,"
-      "rpe_rot_rmse_deg,frames,lost_frames,uninitialised_frames,vo_fps,pipeline_fps,doa_realtime_factor,doa_mae_deg,"
-      "doa_miss_rate,doa_false_alarm_rate,zone_precision,zone_recall,zone_iou,"
-      "moving_inlier_share\n";
+      "rpe_rot_rmse_deg,frames,lost_frames,uninitialised_frames,vo_fps,pipeline_fps,"
+      "doa_realtime_factor,doa_mae_deg,doa_miss_rate,doa_false_alarm_rate,zone_precision,"
+      "zone_recall,zone_iou,moving_inlier_share\n";
   for (const auto& r : results) {
     const auto stat = [](auto f) { return [f](const ErrorStatistics& s) { return f(s); }; };
     csv += r.sequence + "," + r.method + "," + (r.failure.empty() ? "ok" : "failed") + ",";
