@@ -35,7 +35,8 @@ struct RunArgs {
   bool realtime = false;
 };
 
-void PrintSummary(const RunOutput& out, const std::string& method) {
+void PrintSummary(const RunOutput& out, const RunRequest& request) {
+  const std::string method = request.method.Name();
   int lost = 0, relocalised = 0, keyframes = 0, not_initialised = 0;
   std::vector<double> ms;
   for (const auto& r : out.frames) {
@@ -64,6 +65,12 @@ void PrintSummary(const RunOutput& out, const std::string& method) {
                 out.source_radius->origin.c_str());
   }
   if (t.dropped > 0) std::printf("realtime: %zu of %zu images dropped\n", t.dropped, t.images);
+  if (out.trajectory.empty()) {
+    std::fprintf(stderr, "warning: no image got a pose, the trajectory is empty: the odometry never "
+                         "initialised (methods with sound zones start %.1f s after the first audio "
+                         "sample; otherwise the images had too few keypoints with depth)\n",
+                 request.pipeline.doa_warmup_s);
+  }
 }
 
 MethodSpec ParseMethodOption(const std::string& name) {
@@ -91,7 +98,7 @@ void Run(const RunArgs& args) {
   bar.reset();
   dataset::WriteTumTrajectory(args.output, out.trajectory);
   if (!args.stats.empty()) dataset::WriteTextFile(args.stats, FrameStatsCsv(out));
-  PrintSummary(out, request.method.Name());
+  PrintSummary(out, request);
 }
 
 }  // namespace

@@ -70,6 +70,23 @@ TEST(RunCli, SourceRadiusOutsideItsRangeIsBadInput) {
   }
 }
 
+// a sequence shorter than the DOA warm-up gives no pose, and run says so
+TEST(RunCli, NoPoseAtAllIsAWarning) {
+  testing::TempDir dir;
+  const auto seq = dir.Path() / "short";
+  const CliRun sim = Doaslam("simulate mo1 --duration 0.5 --width 320 --height 240 -o " + seq.string());
+  ASSERT_EQ(sim.exit_code, 0) << sim.output;
+  const auto traj = dir.Path() / "t.txt";
+  const CliRun run = Doaslam("run " + seq.string() + " --method doaslam -o " + traj.string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(Contains(run.output, "not initialised 15")) << run.output;
+  EXPECT_TRUE(Contains(run.output, "warning: no image got a pose")) << run.output;
+  EXPECT_TRUE(dataset::ReadTumTrajectory(traj).empty());
+  const CliRun vo = Doaslam("run " + seq.string() + " --method vo -o " + traj.string());
+  EXPECT_FALSE(Contains(vo.output, "no image got a pose")) << vo.output;
+  EXPECT_EQ(dataset::ReadTumTrajectory(traj).size(), 15u);
+}
+
 TEST(RunCli, WrongDepthScaleExitsWith2AndNamesIt) {
   testing::TempDir dir;
   const auto calib = CalibrationWith(dir, 5.0, 640);  // depth 1000x too large
