@@ -154,15 +154,10 @@ CachedRun RunOrLoad(const Task& task, const std::function<void(std::size_t, std:
       if (task.method.UsesDoa()) dataset::WriteDoaEstimates(task.run_dir / "doa.txt", out.doa);
       if (out.weights && !out.weights->t_s.empty()) SaveWeights(task.run_dir / "weights.json", *out.weights);
       if (!out.sample_frame.empty()) dataset::WritePng(task.run_dir / "sample.png", out.sample_frame);
-      std::size_t lost = 0, uninitialised = 0, odometry_frames = 0;
-      for (const auto& f : out.frames) {
-        lost += f.state == vo::TrackingState::kLost;
-        uninitialised += f.state == vo::TrackingState::kNotInitialised;
-        odometry_frames += f.stats.total_ms > 0.0;  // the odometry ran on it
-      }
+      const StateCounts counts = CountStates(out.frames);
       const auto& t = out.timings;
-      info = {{"frames", out.frames.size()}, {"lost", lost}, {"uninitialised", uninitialised},
-              {"odometry_frames", odometry_frames}, {"vo_s", t.vo_compute_s},
+      info = {{"frames", out.frames.size()}, {"lost", counts.lost}, {"uninitialised", counts.not_initialised},
+              {"odometry_frames", counts.odometry_frames}, {"vo_s", t.vo_compute_s},
               {"doa_s", t.doa_compute_s}, {"wall_s", t.wall_s}, {"audio_s", t.audio_duration_s}};
       if (out.inliers_counted > 0) info["inliers_on_moving"] = {out.inliers_on_moving, out.inliers_counted};
       if (out.zones) {

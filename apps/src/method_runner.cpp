@@ -235,6 +235,18 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
   return out;
 }
 
+StateCounts CountStates(const std::vector<vo::FrameResult>& frames) {
+  StateCounts c;
+  for (const auto& f : frames) {
+    c.lost += f.state == vo::TrackingState::kLost;
+    c.relocalised += f.state == vo::TrackingState::kRelocalised;
+    c.not_initialised += f.state == vo::TrackingState::kNotInitialised;
+    c.keyframes += f.stats.keyframe;
+    c.odometry_frames += f.stats.total_ms > 0.0;
+  }
+  return c;
+}
+
 std::string FrameStatsCsv(const RunOutput& output) {
   std::string csv = "frame,t_s,state,features,matched,inliers,local_points,keyframe,extract_ms,"
                     "track_ms,local_map_ms,mapping_ms,local_ba_ms,total_ms,inliers_on_moving,"

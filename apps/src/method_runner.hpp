@@ -69,6 +69,16 @@ std::optional<double> SoundingSourceRadius_m(const std::vector<dataset::ObjectIn
 RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
                         const std::function<void(std::size_t, std::size_t)>& progress = {});
 
+/// How many images ended in each tracking state, and on how many the odometry ran.
+struct StateCounts {
+  std::size_t lost = 0;
+  std::size_t relocalised = 0;
+  std::size_t not_initialised = 0;
+  std::size_t keyframes = 0;
+  std::size_t odometry_frames = 0;  // images the odometry was run on (not skipped by a warm-up)
+};
+StateCounts CountStates(const std::vector<vo::FrameResult>& frames);
+
 /// CSV of per-image statistics: frame, t_s, state, features, matched, inliers, local points,
 /// keyframe, the time of every stage (ms) and, from the instance masks, the inliers on moving
 /// objects and the sounding objects' pixels and how many of them the exclusion mask covers

@@ -37,18 +37,14 @@ struct RunArgs {
 
 void PrintSummary(const RunOutput& out, const RunRequest& request) {
   const std::string method = request.method.Name();
-  int lost = 0, relocalised = 0, keyframes = 0, not_initialised = 0;
+  const StateCounts c = CountStates(out.frames);
   std::vector<double> ms;
   for (const auto& r : out.frames) {
-    lost += r.state == vo::TrackingState::kLost;
-    relocalised += r.state == vo::TrackingState::kRelocalised;
-    not_initialised += r.state == vo::TrackingState::kNotInitialised;
-    keyframes += r.stats.keyframe;
     if (r.stats.total_ms > 0.0) ms.push_back(r.stats.total_ms);  // the odometry ran on it
   }
   const auto& t = out.timings;
-  std::printf("%s: frames %zu, not initialised %d, lost %d, relocalised %d, keyframes %d", method.c_str(),
-              out.frames.size(), not_initialised, lost, relocalised, keyframes);
+  std::printf("%s: frames %zu, not initialised %zu, lost %zu, relocalised %zu, keyframes %zu",
+              method.c_str(), out.frames.size(), c.not_initialised, c.lost, c.relocalised, c.keyframes);
   if (!ms.empty()) {
     std::nth_element(ms.begin(), ms.begin() + static_cast<long>(ms.size() / 2), ms.end());
     const double median_ms = ms[ms.size() / 2];
