@@ -10,6 +10,7 @@
 #include "doaslam/audio/array_geometry.hpp"
 #include "doaslam/error.hpp"
 #include "support/free_field_synth.hpp"
+#include "support/temp_dir.hpp"
 #include "support/textured_room.hpp"
 
 namespace doaslam {
@@ -132,16 +133,8 @@ TEST(FusionPipeline, DoaMethodsStartTheOdometryAfterTheLocalisersWarmUp) {
   options.doa_warmup_s = 0.0;
   EXPECT_EQ(FirstPose(RunMethod("doaslam", options, true, true, 3)), 0u);
   options.doa_warmup_s = -0.1;
-  EXPECT_THROW(
-      {
-        try {
-          RunMethod("doaslam", options);
-        } catch (const ConfigError& e) {
-          EXPECT_NE(std::string(e.what()).find("doa_warmup_s"), std::string::npos) << e.what();
-          throw;
-        }
-      },
-      ConfigError);
+  testing::ExpectErrorContaining<ConfigError>([&] { RunMethod("doaslam", options); },
+                                             {"PipelineOptions::doa_warmup_s", "-0.1"});
 }
 
 TEST(FusionPipeline, FixedZonesHaveTheConfiguredWidth) {
