@@ -120,7 +120,9 @@ void RunDoa(const DoaArgs& args) {
   if (want_weights) {
     weights_text = "timestamp_s";
     for (int i = 0; i < localizer->Grid().NumAzimuths(); ++i) {
-      weights_text += "," + Fmt("%g", localizer->Grid().azimuth_rad[i] * 180.0 / std::numbers::pi);
+      // to the micro-degree, so that the candidate at 0 is not printed as -3.2e-15 (+0.0 clears -0)
+      const double deg = localizer->Grid().azimuth_rad[i] * 180.0 / std::numbers::pi;
+      weights_text += "," + Fmt("%g", std::round(deg * 1e6) / 1e6 + 0.0);
     }
     weights_text += "\n";
   }

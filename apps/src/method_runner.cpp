@@ -95,6 +95,34 @@ SourceRadius ChooseSourceRadius(const dataset::Sequence& seq, const RunRequest& 
   return {request.pipeline.zones.source_radius_m, "default"};
 }
 
+// The objects heard at an image's time, whose pixels the zones are scored against: the sources
+// that doa_groundtruth.txt lists at its frame nearest to the image, within half an image interval
+// (a robot standing still makes no motor noise), or, without DOA ground truth, every object
+// objects.yaml marks emits_sound.
+class SoundingObjects {
+ public:
+  SoundingObjects(const dataset::Sequence& seq, double image_interval_s) : max_gap_s_(0.5 * image_interval_s) {
+    if (seq.DoaGroundTruth()) {
+      labels_ = &*seq.DoaGroundTruth();
+      return;
+    }
+    for (const auto& o : seq.Objects()) {
+      if (o.emits_sound) always_.insert(o.id);
+    }
+  }
+
+  bool Any() const { return labels_ ? !labels_->empty() : !always_.empty(); }
+
+  std::set<int> At(double t_s) const {
+    return labels_ ? dataset::ActiveSourcesAt(*labels_, t_s, max_gap_s_) : always_;
+  }
+
+ private:
+  double max_gap_s_;
+  const std::vector<dataset::DoaLabel>* labels_ = nullptr;
+  std::set<int> always_;
+};
+
 }  // namespace
 
 std::optional<double> SoundingSourceRadius_m(const std::vector<dataset::ObjectInfo>& objects) {
@@ -134,12 +162,9 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
   }
   if (!request.masks_dir.empty()) std::filesystem::create_directories(request.masks_dir);
 
-  // sounding objects, for scoring the zones against the instance masks
-  std::set<int> sounding;
-  for (const auto& o : seq.Objects()) {
-    if (o.emits_sound) sounding.insert(o.id);
-  }
-  const bool score_zones = method.UsesDoa() && !seq.MaskList().empty() && !sounding.empty();
+  const double interval_s = MedianInterval_s(frames);
+  const SoundingObjects sounding(seq, interval_s);  // for scoring the zones against the instance masks
+  const bool score_zones = method.UsesDoa() && !seq.MaskList().empty() && sounding.Any();
   const bool has_masks = !seq.MaskList().empty();
 
   PipelineOptions options = request.pipeline;
@@ -199,7 +224,7 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
           out.inliers_on_moving += truth->inliers_on_moving;
           out.inliers_counted += truth->inliers_counted;
           if (score_zones && !f.mask.empty()) {
-            truth->zones.emplace().Add(f.mask, ids, sounding);
+            truth->zones.emplace().Add(f.mask, ids, sounding.At(in.t_s));
             out.zones->Add(*truth->zones);
           }
         }
@@ -219,7 +244,6 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
           weight_columns.push_back(f.weights);
         }
       };
-  const double interval_s = MedianInterval_s(frames);
   const double audio_start_s = seq.AudioStart() ? seq.AudioStart()->t_first_sample_s : 0.0;
   out.timings = request.doa
                     ? pipeline.RunWithDoa(*request.doa, audio_start_s, interval_s, next_image, on_frame)

@@ -39,7 +39,9 @@ struct SourceRadius {
 struct FrameTruth {
   std::size_t inliers_on_moving = 0;  // the odometry's inlier keypoints on moving objects
   std::size_t inliers_counted = 0;    // its inlier keypoints inside the image
-  std::optional<eval::MaskScores> zones;  // the exclusion mask against sounding objects' pixels
+  // the exclusion mask against the pixels of the objects sounding at the image's time: those
+  // doa_groundtruth.txt lists there, or without it those objects.yaml marks emits_sound
+  std::optional<eval::MaskScores> zones;
 };
 
 struct RunOutput {

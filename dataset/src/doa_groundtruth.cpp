@@ -2,6 +2,9 @@
 // Copyright (c) doaslam authors
 #include "doaslam/dataset/doa_groundtruth.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <iterator>
 #include <limits>
 #include <set>
 
@@ -61,6 +64,18 @@ void WriteDoaGroundTruth(const std::filesystem::path& file, const std::vector<Do
             detail::FormatExact(l.range_m) + "\n";
   }
   detail::WriteFileAtomic(file, text);
+}
+
+std::set<int> ActiveSourcesAt(const std::vector<DoaLabel>& labels, double t_s, double max_gap_s) {
+  const auto by_time = [](const DoaLabel& l, double t) { return l.t_s < t; };
+  auto it = std::lower_bound(labels.begin(), labels.end(), t_s, by_time);
+  if (it != labels.begin() && (it == labels.end() || t_s - std::prev(it)->t_s < it->t_s - t_s)) {
+    it = std::lower_bound(labels.begin(), labels.end(), std::prev(it)->t_s, by_time);  // its first label
+  }
+  std::set<int> ids;
+  if (it == labels.end() || !(std::abs(it->t_s - t_s) <= max_gap_s)) return ids;
+  for (const double frame_s = it->t_s; it != labels.end() && it->t_s == frame_s; ++it) ids.insert(it->source_id);
+  return ids;
 }
 
 }  // namespace doaslam::dataset

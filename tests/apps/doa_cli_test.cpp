@@ -80,6 +80,7 @@ TEST(DoaCli, WavAt16kAnd48kFindsTheTalker) {
     ASSERT_EQ(rows.size(), 375u);  // header + (48000 - 256) / 128 + 1 frames
     EXPECT_EQ(std::count(rows[0].begin(), rows[0].end(), ','), 72);
     EXPECT_EQ(rows[0].substr(0, 16), "timestamp_s,-175");
+    EXPECT_TRUE(Contains(rows[0], ",-5,0,5,")) << "the candidate on the axis is 0: " << rows[0];
     EXPECT_EQ(rows[1].substr(0, 9), "0.008000,");  // centre of the first 256-sample frame
     EXPECT_FALSE(std::filesystem::exists(out.string() + ".tmp"));
   }

@@ -2,6 +2,7 @@ doaslam_add_test(MODULE dataset
   SRCS
     association_test.cpp
     calibration_test.cpp
+    doa_groundtruth_test.cpp
     parser_fuzz_test.cpp
     scenario_test.cpp
     sequence_errors_test.cpp

@@ -7,10 +7,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "doaslam/dataset/doa_groundtruth.hpp"
 #include "doaslam/dataset/scenario.hpp"
 #include "doaslam/dataset/sequence.hpp"
 #include "doaslam/eval/trajectory_error.hpp"
@@ -146,6 +148,32 @@ TEST(SoundingSourceRadius, IsHalfTheDiagonalOfTheWidestSoundingFootprint) {
   EXPECT_NEAR(*apps::SoundingSourceRadius_m({agv, spark}), 0.5 * std::hypot(0.34, 0.28), 1e-12);
   EXPECT_FALSE(apps::SoundingSourceRadius_m({agv}).has_value());
   EXPECT_FALSE(apps::SoundingSourceRadius_m({}).has_value());
+}
+
+// Zones are scored against the robots heard at each image's time (doa_groundtruth.txt): sp1's
+// spark5 is parked at the right edge of the view for the whole sequence and makes no motor noise,
+// so its pixels are not "sounding" although objects.yaml gives it a noise source.
+TEST(SimulatedFusion, ZonesAreScoredAgainstTheRobotsHeardAtTheImagesTime) {
+  TempDir dir;
+  const auto seq = Simulate(dir, "sp1", 2.0, 320, 240);
+  ASSERT_TRUE(seq.DoaGroundTruth().has_value());
+  for (const auto& label : *seq.DoaGroundTruth()) ASSERT_NE(label.source_id, 5) << "spark5 is silent";
+  const auto out = apps::RunOnSequence(seq, {.method = ParseMethod("doaslam")});
+  ASSERT_EQ(out.truth.size(), seq.Frames().size());
+  std::size_t parked_px = 0;
+  for (std::size_t k = 0; k < out.truth.size(); ++k) {
+    ASSERT_TRUE(out.truth[k] && out.truth[k]->zones) << "image " << k;
+    const double t_s = seq.Frames()[k].rgb_t_s;
+    const cv::Mat ids = seq.LoadMaskNear(t_s);
+    const std::set<int> heard = dataset::ActiveSourcesAt(*seq.DoaGroundTruth(), t_s, 0.5 / 30.0);
+    std::size_t heard_px = 0;
+    for (auto it = ids.begin<std::uint16_t>(); it != ids.end<std::uint16_t>(); ++it) {
+      heard_px += heard.contains(*it);
+      parked_px += *it == 5;
+    }
+    EXPECT_EQ(out.truth[k]->zones->truth_px, heard_px) << "image " << k;
+  }
+  EXPECT_GT(parked_px, 0u) << "spark5 is in view";
 }
 
 // doaslam sizes its zones for the sequence's robots (objects.yaml) unless told otherwise: on mo1

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <set>
 #include <vector>
 
 namespace doaslam::dataset {
@@ -21,5 +22,10 @@ struct DoaLabel {
 /// non-decreasing timestamps and at most one line per source and timestamp.
 std::vector<DoaLabel> ReadDoaGroundTruth(const std::filesystem::path& file);
 void WriteDoaGroundTruth(const std::filesystem::path& file, const std::vector<DoaLabel>& labels);
+
+/// The source ids listed at the labelled frame nearest to t_s (`labels` sorted by time, as
+/// ReadDoaGroundTruth returns them): the sources heard then. Empty when that frame is more than
+/// max_gap_s away (a frame without an active source has no line).
+std::set<int> ActiveSourcesAt(const std::vector<DoaLabel>& labels, double t_s, double max_gap_s);
 
 }  // namespace doaslam::dataset
