@@ -97,6 +97,21 @@ TEST_P(SimulatedFusionTest, ZonesCoverSoundingRobotsAndCutTheirInliersToAQuarter
   EXPECT_LE(depth_ate_m, vo_ate_m / 3.0);
 }
 
+// sp4: a static observer among five driving Spark-Ts, all sounding at once. Plain VO follows the
+// robots (0.084 m over these 10 s); the zones keep it near the ground truth although the localiser
+// hears only about one robot per frame (zone recall ~60 %: the >= 80 % claim is tested on mo1/mo3).
+TEST(SimulatedFusion, ZonesStopFiveRobotsDraggingAStaticObserver) {
+  const Runs runs = RunScenario("sp4");
+  const double vo_ate_m = Ate_m(runs, runs.vo), doaslam_ate_m = Ate_m(runs, runs.doaslam);
+  const double depth_ate_m = Ate_m(runs, runs.doaslam_depth);
+  std::printf("sp4 ATE RMSE: vo %.4f m, doaslam %.4f m, doaslam+depth %.4f m\n", vo_ate_m,
+              doaslam_ate_m, depth_ate_m);
+  EXPECT_GT(vo_ate_m, 0.02) << "the robots should drag plain VO";
+  EXPECT_LE(doaslam_ate_m, vo_ate_m / 3.0);
+  EXPECT_LE(depth_ate_m, vo_ate_m / 3.0);
+  EXPECT_LT(InlierShareOnMoving(runs.doaslam), InlierShareOnMoving(runs.vo));
+}
+
 // mo4 at full length: from 12.5 s on the AGV passes so close under the camera that only its top
 // is in view. Its surface must be found on the top (above the floor plane), not on the wall beyond
 // it, or the depth-refined zone masks the wall and leaves the robot (ATE 0.32 m against vo's 0.46 m
