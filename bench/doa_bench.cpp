@@ -112,14 +112,15 @@ void BM_DprtfUpdateAllBins(benchmark::State& state) {
 }
 BENCHMARK(BM_DprtfUpdateAllBins)->Arg(63)->Arg(127)->Unit(benchmark::kMicrosecond);
 
-// CGMM (EG) update with all 63 x 21 features valid, 72 candidates.
-void BM_CgmmUpdate(benchmark::State& state) {
+// CGMM update with all 63 x 21 features valid, 72 candidates: EG (the default) and the bin-level
+// recursive EM of the robot-noise settings.
+void BM_CgmmUpdate(benchmark::State& state, CgmmUpdate update) {
   std::mt19937 rng(2);
   std::normal_distribution<float> gauss;
   const int slots = 63 * 21;
   Eigen::MatrixXf re = Eigen::MatrixXf::Random(72, slots) * 0.5f;
   Eigen::MatrixXf im = Eigen::MatrixXf::Random(72, slots) * 0.5f;
-  Cgmm cgmm(re, im, {});
+  Cgmm cgmm(re, im, {.update = update}, 21);
   DprtfFeatures features;
   for (int s = 0; s < slots; ++s) {
     features.value.emplace_back(0.3f * gauss(rng), 0.3f * gauss(rng));
@@ -131,7 +132,8 @@ void BM_CgmmUpdate(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_CgmmUpdate)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_CgmmUpdate, eg, CgmmUpdate::kExponentiatedGradient)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_CgmmUpdate, bin_em, CgmmUpdate::kBinRecursiveEm)->Unit(benchmark::kMicrosecond);
 
 // Whole localiser on a two-talker stream pushed in 10 ms chunks; rtf = processing time / audio
 // time, items = DOA frames.

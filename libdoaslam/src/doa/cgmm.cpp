@@ -11,13 +11,23 @@
 namespace doaslam {
 
 std::string ToString(CgmmUpdate update) {
-  return update == CgmmUpdate::kExponentiatedGradient ? "eg" : "recursive-em";
+  switch (update) {
+    case CgmmUpdate::kExponentiatedGradient:
+      return "eg";
+    case CgmmUpdate::kRecursiveEm:
+      return "recursive-em";
+    case CgmmUpdate::kBinRecursiveEm:
+      return "bin-em";
+  }
+  return "?";
 }
 
 CgmmUpdate ParseCgmmUpdate(const std::string& name) {
-  if (name == "eg") return CgmmUpdate::kExponentiatedGradient;
-  if (name == "recursive-em") return CgmmUpdate::kRecursiveEm;
-  throw InputError("unknown CGMM update '" + name + "' (known: eg, recursive-em)");
+  for (const auto u : {CgmmUpdate::kExponentiatedGradient, CgmmUpdate::kRecursiveEm,
+                       CgmmUpdate::kBinRecursiveEm}) {
+    if (name == ToString(u)) return u;
+  }
+  throw InputError("unknown CGMM update '" + name + "' (known: eg, recursive-em, bin-em)");
 }
 
 void CgmmOptions::Validate() const {
@@ -32,13 +42,17 @@ void CgmmOptions::Validate() const {
   DOASLAM_CHECK_OPTION(owner, share, share >= 0 && share < 1);
 }
 
-Cgmm::Cgmm(Eigen::MatrixXf template_re, Eigen::MatrixXf template_im, const CgmmOptions& options)
+Cgmm::Cgmm(Eigen::MatrixXf template_re, Eigen::MatrixXf template_im, const CgmmOptions& options,
+           int slots_per_bin)
     : options_((options.Validate(), options)),
+      slots_per_bin_(slots_per_bin),
       template_re_(std::move(template_re)),
       template_im_(std::move(template_im)) {
   DOASLAM_ASSERT(template_re_.rows() == template_im_.rows() &&
                      template_re_.cols() == template_im_.cols() && template_re_.rows() >= 1,
                  "templates are I x slots");
+  DOASLAM_ASSERT(slots_per_bin_ >= 1 && template_re_.cols() % slots_per_bin_ == 0,
+                 "the slots form whole bins");
   const auto num = template_re_.rows();
   weights_ = Eigen::VectorXd::Constant(num, 1.0 / static_cast<double>(num));
   lik_.resize(num, kChunk);
@@ -80,8 +94,51 @@ void Cgmm::AccumulateResponsibilities(const DprtfFeatures& features) {
   if (options_.update == CgmmUpdate::kRecursiveEm) acc_ *= weights_.array();
 }
 
+int Cgmm::AccumulateBinPosteriors(const DprtfFeatures& features) {
+  // A time-frequency bin is taken to hold one source (W-disjoint orthogonality: Yilmaz & Rickard,
+  // IEEE TSP 52(7), 2004), so the features of its microphone pairs are assigned together and their
+  // log-likelihoods add: post_{b,i} = w_i prod_{k in b} p(c_k|i) / sum_j w_j prod_{k in b} p(c_k|j).
+  // Features come grouped by bin (DprtfEstimator writes them bin by bin).
+  const float inv_var = static_cast<float>(1.0 / options_.variance);
+  const Eigen::ArrayXf log_w = weights_.array().max(1e-30).log().cast<float>();
+  auto loglik = lik_.col(0);
+  acc_.setZero();
+  int bins = 0;
+  for (int n = 0; n < features.Size(); ++bins) {
+    const int bin = features.slot[static_cast<std::size_t>(n)] / slots_per_bin_;
+    loglik = log_w;
+    for (; n < features.Size() && features.slot[static_cast<std::size_t>(n)] / slots_per_bin_ == bin; ++n) {
+      std::complex<float> c = features.value[static_cast<std::size_t>(n)];
+      const float mag = std::sqrt(std::norm(c));
+      if (mag > 0.5f) c *= (1.0f - mag) / mag;  // the fold of section 2.5, as above
+      const int slot = features.slot[static_cast<std::size_t>(n)];
+      loglik -= inv_var * ((template_re_.col(slot).array() - c.real()).square() +
+                           (template_im_.col(slot).array() - c.imag()).square());
+    }
+    loglik = (loglik - loglik.maxCoeff()).exp();
+    acc_ += (loglik / loglik.sum()).cast<double>();
+  }
+  return bins;
+}
+
 void Cgmm::Update(const DprtfFeatures& features) {
   DOASLAM_ASSERT(features.Size() >= 1, "an update needs at least one feature");
+  if (options_.update == CgmmUpdate::kBinRecursiveEm) {
+    // recursive EM over bins: w <- (1 - rho) w + rho mean_b post_b
+    const int bins = AccumulateBinPosteriors(features);
+    weights_ = (1.0 - options_.em_step) * weights_.array() + (options_.em_step / bins) * acc_;
+  } else {
+    UpdateFromFeatures(features);
+  }
+  weights_ /= weights_.sum();
+  if (options_.share > 0) {
+    // fixed share (Herbster & Warmuth 1998): mix a fraction alpha of the uniform distribution in
+    const double floor = options_.share / static_cast<double>(weights_.size());
+    weights_ = (1.0 - options_.share) * weights_.array() + floor;
+  }
+}
+
+void Cgmm::UpdateFromFeatures(const DprtfFeatures& features) {
   AccumulateResponsibilities(features);
   const double inv_n = 1.0 / features.Size();
   if (options_.update == CgmmUpdate::kRecursiveEm) {
@@ -102,11 +159,6 @@ void Cgmm::Update(const DprtfFeatures& features) {
                  (1.0 + 2.0 * s);
     }
     weights_ = work_.matrix();
-  }
-  if (options_.share > 0) {
-    // fixed share (Herbster & Warmuth 1998): mix a fraction alpha of the uniform distribution in
-    const double floor = options_.share / static_cast<double>(weights_.size());
-    weights_ = (1.0 - options_.share) * weights_.array() + floor;
   }
 }
 

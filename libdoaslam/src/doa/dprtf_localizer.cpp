@@ -36,7 +36,8 @@ DprtfLocalizer::DprtfLocalizer(const ArrayGeometry& array, const StftOptions& st
                                const DprtfOptions& dprtf, const CgmmOptions& cgmm)
     : DoaLocalizer(array, stft, grid, peaks),
       estimator_(array.NumMics(), stft.NumBins(), dprtf),
-      cgmm_(Templates(Grid(), Stft(), false), Templates(Grid(), Stft(), true), cgmm) {
+      cgmm_(Templates(Grid(), Stft(), false), Templates(Grid(), Stft(), true), cgmm,
+            estimator_.NumPairs()) {
   const auto capacity = static_cast<std::size_t>(estimator_.NumBins() * estimator_.NumPairs());
   features_.value.reserve(capacity);
   features_.slot.reserve(capacity);

@@ -30,6 +30,7 @@ DoaOptions RobotNoiseDoaOptions() {
   DoaOptions options;
   options.dprtf.speech_threshold = 1.2;
   options.dprtf.noise_threshold = 1.0;
+  options.cgmm.update = CgmmUpdate::kBinRecursiveEm;
   return options;
 }
 

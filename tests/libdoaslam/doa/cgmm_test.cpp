@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "doaslam/error.hpp"
+#include "support/temp_dir.hpp"
 
 namespace doaslam {
 namespace {
@@ -57,7 +58,39 @@ TEST_P(CgmmUpdateTest, ConcentratesOnObservedCandidateAndDecays) {
 
 INSTANTIATE_TEST_SUITE_P(BothRules, CgmmUpdateTest,
                          ::testing::Values(CgmmUpdate::kExponentiatedGradient,
-                                           CgmmUpdate::kRecursiveEm));
+                                           CgmmUpdate::kRecursiveEm, CgmmUpdate::kBinRecursiveEm));
+
+// Two sources sharing a frame, each holding whole bins (3 slots per bin): bins 0-6 carry candidate
+// 2, bins 7-9 candidate 9, so the bins' mean posterior p is 0.7 and 0.3. The bin-level recursive
+// EM with fixed share, w <- (1 - alpha)((1 - rho) w + rho p) + alpha / I, settles on
+// w = ((1 - alpha) rho p + alpha / I) / (1 - (1 - alpha)(1 - rho)).
+TEST(Cgmm, BinRecursiveEmWeighsEachSourceByItsShareOfBins) {
+  const Templates t;
+  DprtfFeatures mixed;
+  const DprtfFeatures a = t.Of(2), b = t.Of(9);
+  for (std::size_t s = 0; s < 30; ++s) {
+    mixed.value.push_back(s < 21 ? a.value[s] : b.value[s]);
+    mixed.slot.push_back(static_cast<int>(s));
+  }
+  const CgmmOptions options{.update = CgmmUpdate::kBinRecursiveEm};
+  Cgmm cgmm(t.re, t.im, options, 3);
+  for (int k = 0; k < 200; ++k) cgmm.Update(mixed);
+  const double alpha = options.share, rho = options.em_step;
+  const auto settled = [&](double p) {
+    return ((1.0 - alpha) * rho * p + alpha / 12.0) / (1.0 - (1.0 - alpha) * (1.0 - rho));
+  };
+  EXPECT_NEAR(cgmm.Weights()[2], settled(0.7), 2e-3);
+  EXPECT_NEAR(cgmm.Weights()[9], settled(0.3), 2e-3);
+  EXPECT_NEAR(cgmm.Weights()[5], settled(0.0), 2e-3);
+  EXPECT_NEAR(cgmm.Weights().sum(), 1.0, 1e-9);
+  // one bin of candidate 9 alone moves the weights a step rho towards it
+  Cgmm fresh(t.re, t.im, {.update = CgmmUpdate::kBinRecursiveEm, .share = 0.0}, 3);
+  DprtfFeatures one_bin;
+  one_bin.value.assign(b.value.begin() + 27, b.value.end());
+  one_bin.slot = {27, 28, 29};
+  fresh.Update(one_bin);
+  EXPECT_NEAR(fresh.Weights()[9], (1.0 - rho) / 12.0 + rho, 2e-3);
+}
 
 // A feature with |c| > 0.5 is folded to 1 - |c| with the same phase (doa.md section 2.5), so
 // c = 0.8 e^{j phi} scores like 0.2 e^{j phi}.
@@ -103,8 +136,10 @@ TEST(Cgmm, FoldsFeaturesAboveOneHalf) {
 
 TEST(Cgmm, ParseAndBadOptions) {
   EXPECT_EQ(ParseCgmmUpdate(ToString(CgmmUpdate::kRecursiveEm)), CgmmUpdate::kRecursiveEm);
+  EXPECT_EQ(ParseCgmmUpdate("bin-em"), CgmmUpdate::kBinRecursiveEm);
   EXPECT_EQ(ParseCgmmUpdate("eg"), CgmmUpdate::kExponentiatedGradient);
-  EXPECT_THROW(ParseCgmmUpdate("vem"), InputError);
+  testing::ExpectErrorContaining<InputError>([] { ParseCgmmUpdate("vem"); },
+                                             {"'vem'", "eg, recursive-em, bin-em"});
   try {
     CgmmOptions{.variance = -0.1}.Validate();
     FAIL() << "expected ConfigError";

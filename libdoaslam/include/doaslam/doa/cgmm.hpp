@@ -12,9 +12,10 @@
 
 namespace doaslam {
 
-/// Online weight update rule (doa.md section 4.4).
-enum class CgmmUpdate { kExponentiatedGradient, kRecursiveEm };
-std::string ToString(CgmmUpdate update);              // "eg", "recursive-em"
+/// Online weight update rule (doa.md section 4.4). kBinRecursiveEm is recursive EM with one
+/// source per frequency bin: a bin's features (one per microphone pair) are assigned together.
+enum class CgmmUpdate { kExponentiatedGradient, kRecursiveEm, kBinRecursiveEm };
+std::string ToString(CgmmUpdate update);              // "eg", "recursive-em", "bin-em"
 CgmmUpdate ParseCgmmUpdate(const std::string& name);  // throws InputError for an unknown name
 
 /// Constants of doa.md sections 4.3 and 4.4 (reference code).
@@ -25,7 +26,7 @@ struct CgmmOptions {
   double entropy_weight = 0.1;  // gamma, weight of the entropy (sparsity) term
   double max_gain = 100.0;      // cap of the EG multiplicative factor
   double smoothing = 0.02;      // s, circular neighbour smoothing after each EG update
-  double em_step = 0.1;         // rho of the recursive-EM update
+  double em_step = 0.1;         // rho of the recursive-EM updates
   double decay = 0.935;         // w <- decay w + (1 - decay) / I in frames without data
   // alpha of the fixed-share mixing w <- (1 - alpha) w + alpha / I after every update (Herbster &
   // Warmuth, Machine Learning 32(2), 1998): keeps every weight >= alpha / I so that a source that
@@ -37,10 +38,12 @@ struct CgmmOptions {
 };
 
 /// Mixture weights over I candidates. Component means are the templates mu_{slot,i}
-/// (slot = bin * K + pair), given as real and imaginary parts, I x (F*K).
+/// (slot = bin * K + pair), given as real and imaginary parts, I x (F*K); K = slots_per_bin
+/// groups the slots into bins for kBinRecursiveEm.
 class Cgmm {
  public:
-  Cgmm(Eigen::MatrixXf template_re, Eigen::MatrixXf template_im, const CgmmOptions& options);
+  Cgmm(Eigen::MatrixXf template_re, Eigen::MatrixXf template_im, const CgmmOptions& options,
+       int slots_per_bin = 1);
 
   /// One online update with the frame's valid features (N >= 1), Eq. of section 4.4.
   void Update(const DprtfFeatures& features);
@@ -51,10 +54,15 @@ class Cgmm {
   int NumComponents() const { return static_cast<int>(weights_.size()); }
 
  private:
+  // the EG or recursive-EM step over independent features, before the fixed share
+  void UpdateFromFeatures(const DprtfFeatures& features);
   // accumulates sum_n p(c_n|i) / sum_j w_j p(c_n|j) (EG) or sum_n post_{n,i} (EM) into acc_
   void AccumulateResponsibilities(const DprtfFeatures& features);
+  // accumulates the posteriors of whole bins into acc_ (kBinRecursiveEm); returns the bin count
+  int AccumulateBinPosteriors(const DprtfFeatures& features);
 
   CgmmOptions options_;
+  int slots_per_bin_;
   Eigen::MatrixXf template_re_, template_im_;
   Eigen::VectorXd weights_;
   static constexpr int kChunk = 64;

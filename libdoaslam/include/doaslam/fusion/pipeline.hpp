@@ -25,7 +25,11 @@ namespace doaslam {
 /// nTh 2.524) are made for speech, whose power dips between syllables; a robot's motor and
 /// rolling noise is nearly stationary, so at those thresholds every bin of a continuously driving
 /// robot is classified as noise after one minimum-statistics window and the robot disappears.
-/// Thresholds just above the minimum (sTh 1.2, nTh 1.0) keep such sources.
+/// Thresholds just above the minimum (sTh 1.2, nTh 1.0) keep such sources. Robots also drive at
+/// the same time, all of them broadband: the mixture weights are updated by the bin-level
+/// recursive EM (CgmmUpdate::kBinRecursiveEm), which assigns each bin's 21 pair features to one
+/// source together, so that the quieter robots keep the weight of the bins they dominate (on sp4,
+/// five robots: 34 % of the true directions detected instead of 21 %; docs/ALGORITHMS.md §3.4).
 DoaOptions RobotNoiseDoaOptions();
 
 struct PipelineOptions {
