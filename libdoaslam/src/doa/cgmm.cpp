@@ -61,6 +61,7 @@ Cgmm::Cgmm(Eigen::MatrixXf template_re, Eigen::MatrixXf template_im, const CgmmO
   acc_.resize(num);
   acc_f_.resize(num);
   work_.resize(num);
+  bin_loglik_.resize(num);
 }
 
 void Cgmm::AccumulateResponsibilities(const DprtfFeatures& features) {
@@ -101,7 +102,7 @@ int Cgmm::AccumulateBinPosteriors(const DprtfFeatures& features) {
   // Features come grouped by bin (DprtfEstimator writes them bin by bin).
   const float inv_var = static_cast<float>(1.0 / options_.variance);
   const Eigen::ArrayXf log_w = weights_.array().max(1e-30).log().cast<float>();
-  auto loglik = lik_.col(0);
+  auto& loglik = bin_loglik_;
   acc_.setZero();
   int bins = 0;
   for (int n = 0; n < features.Size(); ++bins) {

@@ -72,6 +72,7 @@ class Cgmm {
   Eigen::ArrayXf acc_f_;        // I, per-frame sum in float
   Eigen::ArrayXd acc_;          // I
   Eigen::ArrayXd work_;         // I
+  Eigen::ArrayXf bin_loglik_;   // I, log w_i + sum of one bin's log p(c|i) (kBinRecursiveEm)
 };
 
 }  // namespace doaslam
