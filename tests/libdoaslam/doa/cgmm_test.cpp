@@ -2,8 +2,10 @@
 // Copyright (c) doaslam authors
 #include "doaslam/doa/cgmm.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -56,9 +58,14 @@ TEST_P(CgmmUpdateTest, ConcentratesOnObservedCandidateAndDecays) {
   EXPECT_NEAR(cgmm.Weights().sum(), 1.0, 1e-9);
 }
 
-INSTANTIATE_TEST_SUITE_P(BothRules, CgmmUpdateTest,
+INSTANTIATE_TEST_SUITE_P(EveryRule, CgmmUpdateTest,
                          ::testing::Values(CgmmUpdate::kExponentiatedGradient,
-                                           CgmmUpdate::kRecursiveEm, CgmmUpdate::kBinRecursiveEm));
+                                           CgmmUpdate::kRecursiveEm, CgmmUpdate::kBinRecursiveEm),
+                         [](const ::testing::TestParamInfo<CgmmUpdate>& info) {
+                           std::string name = ToString(info.param);
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
 
 // Two sources sharing a frame, each holding whole bins (3 slots per bin): bins 0-6 carry candidate
 // 2, bins 7-9 candidate 9, so the bins' mean posterior p is 0.7 and 0.3. The bin-level recursive
