@@ -4,11 +4,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <utility>
 
 #include "doaslam/error.hpp"
 
 namespace doaslam {
+
+namespace {
+
+// folds |c| > 0.5 to modulus 1 - |c| so that the louder channel is the reference (section 2.5);
+// the free-field templates have modulus 0.5 and are unchanged by the fold
+std::complex<float> Folded(std::complex<float> c) {
+  const float mag = std::sqrt(std::norm(c));
+  return mag > 0.5f ? c * ((1.0f - mag) / mag) : c;
+}
+
+}  // namespace
 
 std::string ToString(CgmmUpdate update) {
   switch (update) {
@@ -72,11 +84,7 @@ void Cgmm::AccumulateResponsibilities(const DprtfFeatures& features) {
   for (int first = 0; first < features.Size(); first += kChunk) {
     const int count = std::min(kChunk, features.Size() - first);
     for (int k = 0; k < count; ++k) {
-      // fold |c| > 0.5 to modulus 1 - |c| so the louder channel is the reference (section 2.5);
-      // the free-field templates have modulus 0.5 and are unchanged by the fold
-      std::complex<float> c = features.value[static_cast<std::size_t>(first + k)];
-      const float mag = std::sqrt(std::norm(c));
-      if (mag > 0.5f) c *= (1.0f - mag) / mag;
+      const std::complex<float> c = Folded(features.value[static_cast<std::size_t>(first + k)]);
       const int slot = features.slot[static_cast<std::size_t>(first + k)];
       // log p(c|i) = -log(pi sigma^2) - |c - mu_i|^2 / sigma^2 (section 4.3); the constant cancels
       lik_.col(k) = -inv_var * ((template_re_.col(slot).array() - c.real()).square() +
@@ -109,9 +117,7 @@ int Cgmm::AccumulateBinPosteriors(const DprtfFeatures& features) {
     const int bin = features.slot[static_cast<std::size_t>(n)] / slots_per_bin_;
     loglik = log_w;
     for (; n < features.Size() && features.slot[static_cast<std::size_t>(n)] / slots_per_bin_ == bin; ++n) {
-      std::complex<float> c = features.value[static_cast<std::size_t>(n)];
-      const float mag = std::sqrt(std::norm(c));
-      if (mag > 0.5f) c *= (1.0f - mag) / mag;  // the fold of section 2.5, as above
+      const std::complex<float> c = Folded(features.value[static_cast<std::size_t>(n)]);
       const int slot = features.slot[static_cast<std::size_t>(n)];
       loglik -= inv_var * ((template_re_.col(slot).array() - c.real()).square() +
                            (template_im_.col(slot).array() - c.imag()).square());
