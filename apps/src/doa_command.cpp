@@ -33,6 +33,7 @@ struct DoaArgs {
   std::string output = "doa.txt";
   std::string weights;
   std::string sources = "speech";
+  std::string update;  // CGMM weight update of dprtf; empty: the one --sources implies
 };
 
 // "LO:HI", 0-based inclusive STFT bins.
@@ -111,6 +112,13 @@ void RunDoa(const DoaArgs& args) {
   // robots: the bin-classification thresholds of `doaslam run` for stationary motor noise
   DoaOptions options = args.sources == "robots" ? RobotNoiseDoaOptions() : DoaOptions{};
   options.method = ParseDoaMethod(args.method);
+  if (!args.update.empty()) {
+    try {
+      options.cgmm.update = ParseCgmmUpdate(args.update);
+    } catch (const InputError& e) {
+      throw InputError(std::string("--update: ") + e.what());
+    }
+  }
   if (!args.bins.empty()) ParseBins(args.bins, options.stft);
   const Recording rec = LoadRecording(args, options.stft.sample_rate_hz);
   auto localizer = MakeDoaLocalizer(rec.array, options);
@@ -175,6 +183,9 @@ void RegisterDoaCommand(CLI::App& app) {
   cmd->add_option("--sources", args->sources,
                   "speech (talkers who pause) | robots (stationary motor noise, as doaslam run)")
       ->capture_default_str();
+  cmd->add_option("--update", args->update,
+                  "CGMM weight update of dprtf: eg | recursive-em | bin-em (default: eg for speech, "
+                  "bin-em for robots)");
   cmd->callback([args] { RunDoa(*args); });
 }
 

@@ -104,10 +104,10 @@ TEST(DoaCli, RobotSourcesKeepAStationarySource) {
                              20.0, 3);
   const auto wav = tmp.Path() / "motor.wav";
   doaslam::dataset::WriteWav(wav, audio);
-  const auto late_share = [&](const std::string& sources) {
-    const auto out = tmp.Path() / (sources + ".txt");
-    const CliRun run =
-        Doaslam("doa --wav " + wav.string() + " --sources " + sources + " -o " + out.string());
+  const auto late_share = [&](const std::string& sources, const std::string& extra = "") {
+    const auto out = tmp.Path() / (sources + (extra.empty() ? "" : "_other_update") + ".txt");
+    const CliRun run = Doaslam("doa --wav " + wav.string() + " --sources " + sources + extra +
+                               " -o " + out.string());
     EXPECT_EQ(run.exit_code, 0) << run.output;
     int near = 0;
     for (const auto& line : Lines(out)) {
@@ -125,6 +125,13 @@ TEST(DoaCli, RobotSourcesKeepAStationarySource) {
   const CliRun run = Doaslam("doa --wav " + wav.string() + " --sources drones");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_TRUE(Contains(run.output, "--sources 'drones': expected speech or robots")) << run.output;
+  // robots use the bin-level EM; --update chooses another rule, which also keeps one source
+  EXPECT_GE(late_share("robots", " --update eg"), 0.9);
+  EXPECT_NE(Lines(tmp.Path() / "robots.txt"), Lines(tmp.Path() / "robots_other_update.txt"));
+  const CliRun bad = Doaslam("doa --wav " + wav.string() + " --update vem");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(Contains(bad.output, "--update: unknown CGMM update 'vem' (known: eg, recursive-em, bin-em)"))
+      << bad.output;
 }
 
 TEST(DoaCli, BaselineMethodsAndBand) {
