@@ -181,6 +181,7 @@ CachedRun RunOrLoad(const Task& task, const std::function<void(std::size_t, std:
 eval::MethodResult Score(const Task& task, const CachedRun& run, const dataset::Sequence& seq,
                          std::optional<eval::AteResult>* ate) {
   eval::MethodResult r{.sequence = task.name, .method = task.method.Name()};
+  if (seq.Info() && seq.Info()->generator) r.scenario = seq.Info()->generator->scenario;
   if (run.info.contains("failure")) {
     r.failure = run.info["failure"];
     return r;

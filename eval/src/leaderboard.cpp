@@ -3,6 +3,7 @@
 #include "doaslam/eval/leaderboard.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -53,17 +54,118 @@ std::string Header(const std::string& first, const std::vector<std::string>& col
   return h + "\n" + rule + "\n";
 }
 
+// Median and range of each method's ATE over the seeds of each scenario simulated with more than
+// one: a single noise realisation can move a method's ATE several-fold (a tracking jump or not).
+std::string SeedTable(const std::vector<MethodResult>& results, const std::vector<std::string>& methods,
+                      const std::vector<std::string>& sequences) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> scenarios;  // in order of appearance
+  for (const auto& seq : sequences) {
+    const auto it = std::find_if(results.begin(), results.end(), [&](const auto& r) { return r.sequence == seq; });
+    if (it->scenario.empty()) continue;
+    auto s = std::find_if(scenarios.begin(), scenarios.end(), [&](const auto& p) { return p.first == it->scenario; });
+    if (s == scenarios.end()) s = scenarios.insert(scenarios.end(), {it->scenario, {}});
+    s->second.push_back(seq);
+  }
+  std::string rows;
+  for (const auto& [scenario, seqs] : scenarios) {
+    if (seqs.size() < 2) continue;
+    std::vector<std::vector<double>> ate(methods.size());
+    double best = 1e300;
+    for (std::size_t k = 0; k < methods.size(); ++k) {
+      for (const auto& seq : seqs) {
+        const auto* r = Find(results, seq, methods[k]);
+        if (r && r->failure.empty() && r->ate_m) ate[k].push_back(r->ate_m->rmse);
+      }
+      if (!ate[k].empty()) best = std::min(best, Median(ate[k]));
+    }
+    rows += "| " + scenario + " (" + std::to_string(seqs.size()) + ") |";
+    for (const auto& v : ate) {
+      if (v.empty()) {
+        rows += " n/a |";
+        continue;
+      }
+      const std::string median = Num(Median(v), "%.4f");
+      rows += " " + (Median(v) == best ? "**" + median + "**" : median) + " [" +
+              Num(*std::min_element(v.begin(), v.end()), "%.4f") + ", " +
+              Num(*std::max_element(v.begin(), v.end()), "%.4f") + "]" +
+              (v.size() < seqs.size() ? " (" + std::to_string(v.size()) + ")" : std::string()) + " |";
+    }
+    rows += "\n";
+  }
+  if (rows.empty()) return {};
+  return "\n### ATE RMSE (m) over seeds: median [min, max] per scenario\n\n" +
+         Header("scenario (sequences)", methods) + rows;
+}
+
+// ATE of `method` over ATE of `reference` on each sequence where both have a positive ATE
+std::vector<double> AteRatios(const std::vector<MethodResult>& results, const std::vector<std::string>& sequences,
+                              const std::string& method, const std::string& reference) {
+  std::vector<double> ratios;
+  for (const auto& seq : sequences) {
+    const auto* r = Find(results, seq, method);
+    const auto* ref = Find(results, seq, reference);
+    if (!r || !ref || !r->failure.empty() || !ref->failure.empty() || !r->ate_m || !ref->ate_m) continue;
+    if (ref->ate_m->rmse > 0.0) ratios.push_back(r->ate_m->rmse / ref->ate_m->rmse);
+  }
+  return ratios;
+}
+
+double GeometricMean(const std::vector<double>& v) {
+  double log_sum = 0.0;
+  for (double x : v) log_sum += std::log(std::max(x, 1e-12));
+  return std::exp(log_sum / static_cast<double>(v.size()));
+}
+
+std::size_t CountAtMost(const std::vector<double>& v, double bound) {
+  return static_cast<std::size_t>(std::count_if(v.begin(), v.end(), [bound](double x) { return x <= bound; }));
+}
+
+// Each method's ATE against plain vo's and vo+oracle's, sequence by sequence: the seed paper's
+// headline is a ratio to ORB-SLAM2's ATE, and the oracle mask bounds what any mask can reach.
+std::string RatioTable(const std::vector<MethodResult>& results, const std::vector<std::string>& methods,
+                       const std::vector<std::string>& sequences) {
+  const bool has_vo = std::find(methods.begin(), methods.end(), "vo") != methods.end();
+  const bool has_oracle = std::find(methods.begin(), methods.end(), "vo+oracle") != methods.end();
+  if (!has_vo) return {};
+  std::string rows;
+  for (const auto& m : methods) {
+    if (m == "vo") continue;
+    const auto to_vo = AteRatios(results, sequences, m, "vo");
+    if (to_vo.empty()) continue;
+    const std::size_t below = static_cast<std::size_t>(
+        std::count_if(to_vo.begin(), to_vo.end(), [](double x) { return x < 1.0; }));
+    const std::string n = " / " + std::to_string(to_vo.size());
+    rows += "| " + m + " | " + std::to_string(below) + n + " | " + std::to_string(CountAtMost(to_vo, 1.0 / 3.0)) +
+            n + " | " + Num(GeometricMean(to_vo), "%.3f") + " |";
+    if (has_oracle) {
+      const auto to_oracle = AteRatios(results, sequences, m, "vo+oracle");
+      const std::string no = " / " + std::to_string(to_oracle.size());
+      rows += to_oracle.empty() || m == "vo+oracle"
+                  ? " – | – |"
+                  : " " + std::to_string(CountAtMost(to_oracle, 1.3)) + no + " | " +
+                        Num(GeometricMean(to_oracle), "%.2f") + " |";
+    }
+    rows += "\n";
+  }
+  if (rows.empty()) return {};
+  std::string md = "\n### ATE against vo and vo+oracle (sequences where both have an ATE)\n\n| method | "
+                   "ATE < vo | ATE ≤ ⅓ vo | geometric mean of ATE / vo |";
+  md += has_oracle ? " ATE ≤ 1.3 × vo+oracle | geometric mean of ATE / vo+oracle |\n|---|---:|---:|---:|---:|---:|\n"
+                   : "\n|---|---:|---:|---:|\n";
+  return md + rows;
+}
+
 }  // namespace
 
 std::string LeaderboardCsv(const std::vector<MethodResult>& results) {
   std::string csv =
-      "sequence,method,status,ate_rmse_m,ate_mean_m,ate_median_m,ate_max_m,rpe_trans_rmse_m,"
+      "sequence,scenario,method,status,ate_rmse_m,ate_mean_m,ate_median_m,ate_max_m,rpe_trans_rmse_m,"
       "rpe_rot_rmse_deg,frames,lost_frames,uninitialised_frames,vo_fps,pipeline_fps,"
       "doa_realtime_factor,doa_mae_deg,doa_miss_rate,doa_false_alarm_rate,zone_precision,"
       "zone_recall,zone_iou,moving_inlier_share\n";
   for (const auto& r : results) {
     const auto stat = [](auto f) { return [f](const ErrorStatistics& s) { return f(s); }; };
-    csv += r.sequence + "," + r.method + "," + (r.failure.empty() ? "ok" : "failed") + ",";
+    csv += r.sequence + "," + r.scenario + "," + r.method + "," + (r.failure.empty() ? "ok" : "failed") + ",";
     csv += Opt(r.ate_m, stat([](const auto& s) { return s.rmse; })) + ",";
     csv += Opt(r.ate_m, stat([](const auto& s) { return s.mean; })) + ",";
     csv += Opt(r.ate_m, stat([](const auto& s) { return s.median; })) + ",";
@@ -113,6 +215,8 @@ std::string LeaderboardMarkdown(const std::vector<MethodResult>& results,
     }
     md += "\n";
   }
+  md += SeedTable(results, methods, sequences);
+  md += RatioTable(results, methods, sequences);
 
   // speed per method: median over the sequences it ran on
   md += "\n### Speed (median over sequences)\n\n| method | VO frames/s (1 thread) | pipeline "

@@ -35,9 +35,14 @@ TEST(LeaderboardCli, SimulatedSequenceAllTablesReportAndCache) {
   EXPECT_EQ(first.output.find("nan"), std::string::npos) << first.output;
 
   const std::string csv = Read(report / "leaderboard.csv");
-  EXPECT_NE(csv.find("mo1,vo,ok,"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("mo1,doaslam,ok,"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("mo1,vo+oracle,ok,"), std::string::npos) << csv;
+  // sequence folder, then the scenario its sequence.yaml says it was simulated from
+  EXPECT_NE(csv.find("\nmo1,mo1,vo,ok,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nmo1,mo1,doaslam,ok,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nmo1,mo1,vo+oracle,ok,"), std::string::npos) << csv;
+  const auto ratios = first.output.find("### ATE against vo");
+  ASSERT_NE(ratios, std::string::npos) << first.output;
+  EXPECT_LT(first.output.find("\n| doaslam | ", ratios), first.output.find("### Speed")) << first.output;
+  EXPECT_EQ(first.output.find("over seeds"), std::string::npos) << "one seed: " << first.output;
   const std::string html = Read(report / "report.html");
   EXPECT_NE(html.find("<svg"), std::string::npos);
   EXPECT_NE(html.find("DOA weights (dprtf)"), std::string::npos);
@@ -49,6 +54,17 @@ TEST(LeaderboardCli, SimulatedSequenceAllTablesReportAndCache) {
   ASSERT_EQ(second.exit_code, 0) << second.output;
   EXPECT_EQ(std::filesystem::last_write_time(info), stamp);
   EXPECT_EQ(Read(report / "leaderboard.csv").substr(0, 200), csv.substr(0, 200));
+
+  // the same scenario at another seed: a row of its own, and the median over both seeds
+  const auto other = tmp.Path() / "mo1-seed7";
+  ASSERT_EQ(Doaslam("simulate mo1 --seed 7 --duration 3 --width 320 --height 240 -o " + other.string()).exit_code, 0);
+  const CliRun seeds = Doaslam("leaderboard " + seq.string() + " " + other.string() +
+                               " --methods vo,doaslam,vo+oracle -o " + report.string());
+  ASSERT_EQ(seeds.exit_code, 0) << seeds.output;
+  EXPECT_NE(Read(report / "leaderboard.csv").find("\nmo1-seed7,mo1,doaslam,ok,"), std::string::npos);
+  EXPECT_NE(seeds.output.find("| scenario (sequences) | vo | doaslam | vo+oracle |\n|---|---:|---:|---:|\n| mo1 (2) |"),
+            std::string::npos)
+      << seeds.output;
 }
 
 TEST(LeaderboardCli, BadInputExitsWith2) {

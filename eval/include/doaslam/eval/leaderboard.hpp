@@ -17,6 +17,8 @@ namespace doaslam::eval {
 /// not apply (no ground truth, no DOA in the method, no masks in the sequence).
 struct MethodResult {
   std::string sequence;
+  std::string scenario;                       // simulated: the scenario its generator ran (one per
+                                              // seed of it); empty for a recording
   std::string method;
   std::string failure;                        // non-empty: the run failed, with the reason
   std::optional<ErrorStatistics> ate_m;       // SE(3)-aligned ATE
@@ -36,8 +38,11 @@ struct MethodResult {
 /// One row per result; empty cells for absent values (never NaN).
 std::string LeaderboardCsv(const std::vector<MethodResult>& results);
 
-/// Markdown: ATE RMSE per sequence and method (best per row in bold), DOA metrics per DOA method,
-/// speed per method (median over sequences), and zone/inlier statistics when present.
+/// Markdown: ATE RMSE per sequence and method (best per row in bold); when `vo` is among the
+/// methods, each method's ATE against vo's (and vo+oracle's) over the sequences where both have
+/// one (how many below vo, at most a third of it, at most 1.3x the oracle, geometric mean ratios);
+/// when a scenario was simulated with several seeds, the median ATE over its seeds with the
+/// range; DOA metrics per DOA method, speed per method (median over sequences), and zone/inlier statistics when present.
 /// `methods` fixes the column order.
 std::string LeaderboardMarkdown(const std::vector<MethodResult>& results,
                                 const std::vector<std::string>& methods);
