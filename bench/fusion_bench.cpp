@@ -2,12 +2,14 @@
 // Copyright (c) doaslam authors
 // The per-image cost of turning DOA frames into an exclusion mask: a 640 x 480 depth image of a
 // robot-sized box on the floor in front of a wall, four DOA frames (125 Hz against 30 Hz) with a
-// peak on the box. Arg 0: doaslam (range-aware full-height bands); 1: doaslam+depth.
+// peak on the box. Arg 0: doaslam (range-aware full-height bands); 1: doaslam+depth. And the
+// runner's scoring of each image's mask against the instance mask (doaslam run, leaderboard).
 #include <numbers>
 
 #include <benchmark/benchmark.h>
 
 #include "doaslam/audio/array_geometry.hpp"
+#include "doaslam/eval/mask_metrics.hpp"
 #include "doaslam/fusion/zone_masker.hpp"
 #include "support/box_scene.hpp"
 
@@ -31,5 +33,21 @@ void BM_ZoneMasker(benchmark::State& state) {
   state.SetLabel(options.depth_refined ? "doaslam+depth" : "doaslam");
 }
 BENCHMARK(BM_ZoneMasker)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// a 640 x 480 band mask against instance ids with two robots, one of them sounding
+void BM_MaskScores(benchmark::State& state) {
+  cv::Mat predicted(480, 640, CV_8UC1, cv::Scalar(0));
+  predicted.colRange(200, 420).setTo(255);
+  cv::Mat ids(480, 640, CV_16UC1, cv::Scalar(0));
+  ids(cv::Rect(250, 200, 150, 120)).setTo(3);
+  ids(cv::Rect(500, 220, 80, 90)).setTo(4);
+  const std::set<int> sounding = {3};
+  for (auto _ : state) {
+    eval::MaskScores scores;
+    scores.Add(predicted, ids, sounding);
+    benchmark::DoNotOptimize(scores.intersection_px);
+  }
+}
+BENCHMARK(BM_MaskScores)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

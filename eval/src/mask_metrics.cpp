@@ -19,18 +19,16 @@ void MaskScores::Add(const cv::Mat& predicted, const cv::Mat& instance_ids,
                      std::to_string(predicted.rows) + " but the instance mask is " +
                      std::to_string(instance_ids.cols) + "x" + std::to_string(instance_ids.rows));
   }
-  for (int r = 0; r < predicted.rows; ++r) {
-    const auto* p = predicted.ptr<std::uint8_t>(r);
-    const auto* id = instance_ids.ptr<std::uint16_t>(r);
-    for (int c = 0; c < predicted.cols; ++c) {
-      const bool is_predicted = p[c] != 0;
-      const bool is_truth = id[c] != 0 && target_ids.count(id[c]) > 0;
-      predicted_px += is_predicted;
-      truth_px += is_truth;
-      intersection_px += is_predicted && is_truth;
-      union_px += is_predicted || is_truth;
-    }
+  // whole-image comparisons and counts, which OpenCV vectorises
+  cv::Mat truth(instance_ids.size(), CV_8UC1, cv::Scalar(0));
+  for (int id : target_ids) {
+    if (id > 0 && id <= 0xffff) truth |= instance_ids == id;  // instance 0 is the background
   }
+  const cv::Mat is_predicted = predicted != 0;
+  predicted_px += static_cast<std::size_t>(cv::countNonZero(is_predicted));
+  truth_px += static_cast<std::size_t>(cv::countNonZero(truth));
+  intersection_px += static_cast<std::size_t>(cv::countNonZero(is_predicted & truth));
+  union_px += static_cast<std::size_t>(cv::countNonZero(is_predicted | truth));
 }
 
 std::pair<std::size_t, std::size_t> CountOnMovingObjects(const std::vector<cv::Point2f>& points_px,

@@ -28,6 +28,16 @@ TEST(MaskScores, CountsAgainstChosenObjects) {
   EXPECT_DOUBLE_EQ(s.Iou(), 0.3);
   EXPECT_EQ(s.truth_px, 100u);
 
+  // two sounding robots; the background (0) and ids no instance mask can hold are never truth;
+  // any non-zero predicted value counts
+  MaskScores both;
+  cv::Mat faint = zone / 255;
+  both.Add(faint, ids, {-1, 0, 1, 2, 70000});
+  EXPECT_EQ(both.predicted_px, 80u);
+  EXPECT_EQ(both.truth_px, 100u);
+  EXPECT_EQ(both.intersection_px, 30u);
+  EXPECT_EQ(both.union_px, 150u);
+
   MaskScores empty;
   empty.Add(cv::Mat(10, 20, CV_8UC1, cv::Scalar(0)), ids, {7});
   EXPECT_FALSE(empty.HasPrecision());

@@ -26,13 +26,19 @@ constexpr int kRows = 3;                 // a pixel is level towards the pixel t
 constexpr double kStep_m = 0.15;         // ... unless their depths differ by this (an occluding edge)
 
 // a pixel at row v with depth z is level towards the one kRows below it (depth z_below): their
-// camera points differ less in height (y) than in depth, and by less than kStep_m in depth
-bool LevelTowardsBelow(float z, float z_below, int v, const PinholeCamera& cam) {
-  if (!(z > 0.0f && z_below > 0.0f)) return false;
-  const double dz = std::abs(static_cast<double>(z_below) - z);
-  const double dy = std::abs((z_below * (v + kRows - cam.cy) - z * (v - cam.cy)) / cam.fy);
-  return dy < dz && dz < kStep_m;
-}
+// camera points differ less in height (y) than in depth, and by less than kStep_m in depth. The
+// camera's cy and fy are copied in, and the test has no branch, so that a loop over a row's
+// pixels is vectorised.
+struct LevelTest {
+  double cy = 0.0;
+  double fy = 1.0;
+  explicit LevelTest(const PinholeCamera& cam) : cy(cam.cy), fy(cam.fy) {}
+  bool operator()(float z, float z_below, int v) const {
+    const double dz = std::abs(static_cast<double>(z_below) - z);
+    const double dy = std::abs((z_below * (v + kRows - cy) - z * (v - cy)) / fy);
+    return (z > 0.0f) & (z_below > 0.0f) & (dy < dz) & (dz < kStep_m);
+  }
+};
 
 struct PlaneFit {
   FloorPlane plane;
@@ -102,14 +108,16 @@ std::optional<PlaneFit> BestPlane(const std::vector<Eigen::Vector3d>& points,
 LevelSurfaces LevelSurfaces::Of(const cv::Mat& depth_m, const PinholeCamera& cam) {
   LevelSurfaces s{.level = cv::Mat(depth_m.size(), CV_8U, cv::Scalar(0)),
                   .height_m = cv::Mat(depth_m.size(), CV_32F)};
+  const LevelTest level_towards_below(cam);
+  const int cols = depth_m.cols;  // a copy: the stores to `level` may alias any memory
   for (int v = 0; v < depth_m.rows; ++v) {
     s.height_m.row(v) = depth_m.row(v) * ((v - cam.cy) / cam.fy);
     if (v + kRows >= depth_m.rows) continue;
     const float* z = depth_m.ptr<float>(v);
     const float* z_below = depth_m.ptr<float>(v + kRows);
     std::uint8_t* level = s.level.ptr<std::uint8_t>(v);
-    for (int u = 0; u < depth_m.cols; ++u) {
-      level[u] = LevelTowardsBelow(z[u], z_below[u], v, cam) ? 255 : 0;
+    for (int u = 0; u < cols; ++u) {
+      level[u] = level_towards_below(z[u], z_below[u], v) ? 255 : 0;
     }
   }
   return s;
@@ -117,13 +125,17 @@ LevelSurfaces LevelSurfaces::Of(const cv::Mat& depth_m, const PinholeCamera& cam
 
 cv::Mat FloorPlane::HeightMap(const cv::Mat& depth_m, const PinholeCamera& cam) const {
   cv::Mat height(depth_m.size(), CV_32F);
+  // copies, so that the row loop is vectorised
+  const double up_x = up_in_cam.x(), cx = cam.cx, fx = cam.fx, height_m = camera_height_m;
+  const int cols = depth_m.cols;
   for (int v = 0; v < depth_m.rows; ++v) {
     const float* z = depth_m.ptr<float>(v);
     float* h = height.ptr<float>(v);
     const double along_v = up_in_cam.y() * (v - cam.cy) / cam.fy + up_in_cam.z();
-    for (int u = 0; u < depth_m.cols; ++u) {
-      const double per_depth = up_in_cam.x() * (u - cam.cx) / cam.fx + along_v;
-      h[u] = z[u] > 0.0f ? static_cast<float>(z[u] * per_depth + camera_height_m) : 0.0f;
+    for (int u = 0; u < cols; ++u) {
+      const double per_depth = up_x * (u - cx) / fx + along_v;
+      h[u] = static_cast<float>(z[u] * per_depth + height_m);
+      if (!(z[u] > 0.0f)) h[u] = 0.0f;
     }
   }
   return height;
@@ -147,6 +159,7 @@ std::optional<FloorPlane> EstimateFloor(const cv::Mat& depth_m, const PinholeCam
   // level towards the floor below it, would tilt a floor seen only far away
   std::vector<Eigen::Vector3d> points;
   std::vector<Eigen::Vector3d> seen;  // every sampled pixel with depth
+  const LevelTest level_towards_below(cam);
   for (int v = kRows; v + kRows < depth_m.rows; v += options.pixel_step) {
     const float* z_above = depth_m.ptr<float>(v - kRows);
     const float* z = depth_m.ptr<float>(v);
@@ -154,8 +167,7 @@ std::optional<FloorPlane> EstimateFloor(const cv::Mat& depth_m, const PinholeCam
     for (int u = 0; u < depth_m.cols; u += options.pixel_step) {
       if (!(z[u] > 0.0f)) continue;
       seen.push_back(cam.Unproject(Eigen::Vector2d(u, v), z[u]));
-      if (LevelTowardsBelow(z[u], z_below[u], v, cam) &&
-          LevelTowardsBelow(z_above[u], z[u], v - kRows, cam)) {
+      if (level_towards_below(z[u], z_below[u], v) && level_towards_below(z_above[u], z[u], v - kRows)) {
         points.push_back(seen.back());
       }
     }

@@ -167,29 +167,38 @@ cv::Mat ZoneMasker::RefineWithDepth(const cv::Mat& band, const SourceSurface& su
                                     const LevelSurfaces* level, const cv::Mat& floor_height_m) const {
   const auto& opt = options_.depth;
   if (!band.at<std::uint8_t>(surface.pixel)) return band;
+  // everything below stays inside the band, so it is computed on the band's bounding box only
+  // (a band is a range of columns): the segment, its dilation and the result are the same
+  const cv::Rect box = cv::boundingRect(band);
+  const cv::Point seed = surface.pixel - box.tl();
+  const cv::Mat band_box = band(box), depth_box = depth_m(box);
   // the connected pixels of the band from the tolerance in front of the surface's depth to the
   // source's body behind it
   const double tol = std::max(opt.depth_tolerance_m, opt.depth_tolerance_ratio * surface.depth_m);
   const double far = std::max(tol, opt.far_extent_m);
-  cv::Mat within = (depth_m > surface.depth_m - tol) & (depth_m < surface.depth_m + far) & band;
+  cv::Mat within = (depth_box > surface.depth_m - tol) & (depth_box < surface.depth_m + far) & band_box;
   if (level) {
     // the floor: level pixels near the floor plane, or without one, lower than the seed (camera y
     // grows downwards); a robot's top is level too, but above the floor
     const auto& cam = projector_.Camera();
     const double seed_height_m = depth_m.at<float>(surface.pixel) * (surface.pixel.y - cam.cy) / cam.fy;
-    const cv::Mat near_floor = floor_height_m.empty() ? cv::Mat(level->height_m > seed_height_m)
-                                                      : cv::Mat(floor_height_m < opt.floor_margin_m);
-    within &= ~(level->level & near_floor);
+    const cv::Mat near_floor = floor_height_m.empty() ? cv::Mat(level->height_m(box) > seed_height_m)
+                                                      : cv::Mat(floor_height_m(box) < opt.floor_margin_m);
+    within &= ~(level->level(box) & near_floor);
   }
-  if (!within.at<std::uint8_t>(surface.pixel)) return band;
+  if (!within.at<std::uint8_t>(seed)) return band;
   cv::Mat labels;
   cv::connectedComponents(within, labels, 8, CV_32S);
-  cv::Mat segment = labels == labels.at<int>(surface.pixel);
+  cv::Mat segment = labels == labels.at<int>(seed);
   if (opt.dilate_px > 0) {
+    // the default border adds nothing to a dilation, as the pixels outside the box would not
     const int k = 2 * opt.dilate_px + 1;
     cv::dilate(segment, segment, cv::getStructuringElement(cv::MORPH_ELLIPSE, {k, k}));
   }
-  return segment & band;
+  cv::Mat refined(band.size(), CV_8UC1, cv::Scalar(0));
+  cv::Mat refined_box = refined(box);
+  cv::bitwise_and(segment, band_box, refined_box);
+  return refined;
 }
 
 }  // namespace doaslam
