@@ -42,7 +42,8 @@ std::string LeaderboardCsv(const std::vector<MethodResult>& results);
 /// methods, each method's ATE against vo's (and vo+oracle's) over the sequences where both have
 /// one (how many below vo, at most a third of it, at most 1.3x the oracle, geometric mean ratios);
 /// when a scenario was simulated with several seeds, the median ATE over its seeds with the
-/// range; DOA metrics per DOA method, speed per method (median over sequences), and zone/inlier statistics when present.
+/// range; DOA metrics per DOA method, speed per method (median over sequences), and zone/inlier
+/// statistics when present.
 /// `methods` fixes the column order.
 std::string LeaderboardMarkdown(const std::vector<MethodResult>& results,
                                 const std::vector<std::string>& methods);
