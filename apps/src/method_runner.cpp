@@ -182,9 +182,12 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
   // it is tracked (a one-image look-ahead): PNG decoding then overlaps the odometry
   struct Decoded {
     RgbdInput in;
-    cv::Mat ids;  // instance ids (CV_16U), when the sequence has masks
+    cv::Mat ids;         // instance ids (CV_16U), when the sequence has masks
+    cv::Mat moving_ids;  // ... without the objects that never move
   };
-  const auto decode = [&seq, &frames, has_masks, oracle = method.mask == MaskSource::kOracle](std::size_t k) {
+  // a parked object is static scene: not masked by the oracle, not counted as moving
+  const std::set<int> static_ids = eval::StaticObjectIds(seq.ObjectTrajectories());
+  const auto decode = [&seq, &frames, &static_ids, has_masks, oracle = method.mask == MaskSource::kOracle](std::size_t k) {
     Decoded d;
     d.in.t_s = frames[k].rgb_t_s;
     d.in.image = seq.LoadRgb(k);
@@ -194,20 +197,22 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
       if (d.ids.empty() && oracle) {
         throw InputError("no ground-truth mask for the image at t = " + std::to_string(d.in.t_s));
       }
-      if (!d.ids.empty() && oracle) d.in.oracle_mask = d.ids != 0;
+      if (!d.ids.empty()) d.moving_ids = static_ids.empty() ? d.ids : eval::WithoutObjects(d.ids, static_ids);
+      if (!d.ids.empty() && oracle) d.in.oracle_mask = d.moving_ids != 0;
     }
     return d;
   };
   std::size_t next = 0;
   std::future<Decoded> ahead;
   if (!frames.empty()) ahead = std::async(std::launch::async, decode, 0);
-  cv::Mat ids;  // instance ids of the current image
+  cv::Mat ids, moving_ids;  // instance ids of the current image, all and the moving objects
   const auto next_image = [&](RgbdInput& in) {
         if (next >= frames.size()) return false;
         Decoded d = ahead.get();
         if (++next < frames.size()) ahead = std::async(std::launch::async, decode, next);
         in = std::move(d.in);
         ids = std::move(d.ids);
+        moving_ids = std::move(d.moving_ids);
         return true;
       };
   const auto on_frame = [&](const RgbdInput& in, const PipelineFrame& f) {
@@ -220,7 +225,7 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
         if (!ids.empty()) {
           truth.emplace();
           std::tie(truth->inliers_on_moving, truth->inliers_counted) =
-              eval::CountOnMovingObjects(f.odometry.inlier_px, ids);
+              eval::CountOnMovingObjects(f.odometry.inlier_px, moving_ids);
           out.inliers_on_moving += truth->inliers_on_moving;
           out.inliers_counted += truth->inliers_counted;
           if (score_zones && !f.mask.empty()) {

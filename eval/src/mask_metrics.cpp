@@ -2,7 +2,9 @@
 // Copyright (c) doaslam authors
 #include "doaslam/eval/mask_metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "doaslam/error.hpp"
@@ -43,6 +45,32 @@ std::pair<std::size_t, std::size_t> CountOnMovingObjects(const std::vector<cv::P
     on_moving += instance_ids.at<std::uint16_t>(r, c) != 0;
   }
   return {on_moving, counted};
+}
+
+std::set<int> StaticObjectIds(const std::map<int, Trajectory>& object_trajectories, double max_offset_m,
+                              double max_rotation_deg) {
+  const double max_rotation_rad = max_rotation_deg * std::numbers::pi / 180.0;
+  std::set<int> still;
+  for (const auto& [id, trajectory] : object_trajectories) {
+    if (trajectory.empty()) continue;
+    const Eigen::Isometry3d first_from_world = trajectory.front().world_from_body.inverse();
+    const bool moves = std::any_of(trajectory.begin(), trajectory.end(), [&](const StampedPose& p) {
+      const Eigen::Isometry3d first_from_now = first_from_world * p.world_from_body;
+      return first_from_now.translation().norm() > max_offset_m ||
+             Eigen::AngleAxisd(first_from_now.rotation()).angle() > max_rotation_rad;
+    });
+    if (!moves) still.insert(id);
+  }
+  return still;
+}
+
+cv::Mat WithoutObjects(const cv::Mat& instance_ids, const std::set<int>& ids) {
+  if (instance_ids.type() != CV_16UC1) throw InputError("instance mask must be 16-bit");
+  cv::Mat out = instance_ids.clone();
+  for (int id : ids) {
+    if (id > 0 && id <= 0xffff) out.setTo(0, instance_ids == id);
+  }
+  return out;
 }
 
 }  // namespace doaslam::eval

@@ -2,6 +2,8 @@
 // Copyright (c) doaslam authors
 #include "doaslam/eval/mask_metrics.hpp"
 
+#include <numbers>
+
 #include <gtest/gtest.h>
 
 #include "doaslam/error.hpp"
@@ -51,6 +53,35 @@ TEST(CountOnMovingObjects, IgnoresPointsOutsideTheImage) {
   const auto [on, counted] = CountOnMovingObjects({{1.2f, 3.0f}, {10.0f, 3.0f}, {-4.0f, 1.0f}}, ids);
   EXPECT_EQ(on, 1u);
   EXPECT_EQ(counted, 2u);
+}
+
+TEST(StaticObjectIds, ObjectsThatNeverLeaveTheirFirstPose) {
+  const auto at = [](double t_s, double x_m, double yaw_deg) {
+    StampedPose p{.t_s = t_s};
+    p.world_from_body.translate(Eigen::Vector3d(x_m, 2.0, 0.18));
+    p.world_from_body.rotate(Eigen::AngleAxisd(yaw_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()));
+    return p;
+  };
+  const std::map<int, Trajectory> objects{
+      {1, {at(0, 1.0, 30), at(1, 1.005, 30.5), at(2, 1.0, 30)}},  // 5 mm, 0.5 deg: parked
+      {2, {at(0, 1.0, 30), at(1, 1.02, 30)}},                     // 2 cm: moves
+      {3, {at(0, 1.0, 30), at(1, 1.0, 31.5)}},                    // turns 1.5 deg on the spot
+      {4, {at(0, 3.0, 0)}},                                        // a single pose
+      {5, {}}};                                                    // unknown: may move
+  EXPECT_EQ(StaticObjectIds(objects), (std::set<int>{1, 4}));
+  EXPECT_EQ(StaticObjectIds(objects, 0.001, 0.1), (std::set<int>{4}));
+  EXPECT_EQ(StaticObjectIds(objects, 0.03, 2.0), (std::set<int>{1, 2, 3, 4}));
+}
+
+TEST(WithoutObjects, ClearsTheGivenInstances) {
+  cv::Mat ids(4, 6, CV_16UC1, cv::Scalar(0));
+  ids(cv::Rect(0, 0, 2, 4)).setTo(3);
+  ids(cv::Rect(4, 0, 2, 4)).setTo(300);
+  const cv::Mat moving = WithoutObjects(ids, {300, 7, 0, 70000});
+  EXPECT_EQ(cv::countNonZero(moving == 3), 8);
+  EXPECT_EQ(cv::countNonZero(moving), 8);
+  EXPECT_EQ(cv::countNonZero(ids == 300), 8) << "the input is left as it was";
+  EXPECT_THROW(WithoutObjects(cv::Mat(4, 6, CV_8UC1, cv::Scalar(0)), {1}), InputError);
 }
 
 }  // namespace

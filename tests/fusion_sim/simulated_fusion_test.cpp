@@ -12,9 +12,12 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "doaslam/dataset/doa_groundtruth.hpp"
 #include "doaslam/dataset/scenario.hpp"
 #include "doaslam/dataset/sequence.hpp"
+#include "doaslam/eval/mask_metrics.hpp"
 #include "doaslam/eval/trajectory_error.hpp"
 #include "doaslam/sim/sequence_generator.hpp"
 #include "method_runner.hpp"
@@ -189,6 +192,45 @@ TEST(SimulatedFusion, ZonesAreScoredAgainstTheRobotsHeardAtTheImagesTime) {
     EXPECT_EQ(out.truth[k]->zones->truth_px, heard_px) << "image " << k;
   }
   EXPECT_GT(parked_px, 0u) << "spark5 is in view";
+}
+
+// sp1's spark5 stands at the same pose for the whole sequence: static scene to the odometry, so
+// vo+oracle keeps its pixels and the inlier share leaves it out, while the other robots count.
+TEST(SimulatedFusion, AParkedRobotIsStaticSceneForTheOracleAndTheInlierShare) {
+  TempDir dir;
+  const auto seq = Simulate(dir, "sp1", 2.0, 320, 240);
+  ASSERT_EQ(eval::StaticObjectIds(seq.ObjectTrajectories()), (std::set<int>{5}));
+  const auto masks_dir = dir.Path() / "oracle_masks";
+  const auto oracle = apps::RunOnSequence(seq, {.method = ParseMethod("vo+oracle"), .masks_dir = masks_dir.string()});
+  const auto vo = apps::RunOnSequence(seq, {.method = ParseMethod("vo")});
+  ASSERT_EQ(vo.frames.size(), seq.Frames().size());
+  std::size_t parked_px = 0, moving_px = 0, on_parked = 0, on_moving = 0;
+  for (std::size_t k = 0; k < seq.Frames().size(); ++k) {
+    const double t_s = seq.Frames()[k].rgb_t_s;
+    const cv::Mat ids = seq.LoadMaskNear(t_s);
+    char name[64];
+    std::snprintf(name, sizeof(name), "%.6f.png", t_s);
+    const cv::Mat mask = cv::imread((masks_dir / name).string(), cv::IMREAD_GRAYSCALE);
+    ASSERT_EQ(mask.size(), ids.size()) << name;
+    const cv::Mat parked = ids == 5, moving = (ids != 0) & (ids != 5);
+    parked_px += static_cast<std::size_t>(cv::countNonZero(parked));
+    moving_px += static_cast<std::size_t>(cv::countNonZero(moving));
+    EXPECT_EQ(cv::countNonZero(mask & parked), 0) << name;
+    EXPECT_EQ(cv::countNonZero(mask & moving), cv::countNonZero(moving)) << name;
+    std::size_t frame_on_moving = 0;
+    for (const auto& p : vo.frames[k].inlier_px) {
+      const auto id = ids.at<std::uint16_t>(static_cast<int>(std::lround(p.y)), static_cast<int>(std::lround(p.x)));
+      on_parked += id == 5;
+      frame_on_moving += id != 0 && id != 5;
+    }
+    ASSERT_TRUE(vo.truth[k].has_value());
+    EXPECT_EQ(vo.truth[k]->inliers_on_moving, frame_on_moving) << "image " << k;
+    on_moving += frame_on_moving;
+  }
+  EXPECT_GT(parked_px, 0u) << "spark5 is in view";
+  EXPECT_GT(moving_px, 0u);
+  EXPECT_GT(on_parked, 0u) << "vo tracks features on the parked robot";
+  EXPECT_EQ(vo.inliers_on_moving, on_moving);
 }
 
 // doaslam sizes its zones for the sequence's robots (objects.yaml) unless told otherwise: on mo1

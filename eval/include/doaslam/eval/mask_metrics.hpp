@@ -2,10 +2,13 @@
 // Copyright (c) doaslam authors
 #pragma once
 
+#include <map>
 #include <set>
 #include <vector>
 
 #include <opencv2/core.hpp>
+
+#include "doaslam/geometry/stamped_pose.hpp"
 
 namespace doaslam::eval {
 
@@ -39,5 +42,14 @@ struct MaskScores {
 /// (instance id != 0). Points outside the image are ignored. Returns {on_moving, counted}.
 std::pair<std::size_t, std::size_t> CountOnMovingObjects(const std::vector<cv::Point2f>& points_px,
                                                          const cv::Mat& instance_ids);
+
+/// The objects that never move: every pose of the trajectory lies within `max_offset_m` and
+/// `max_rotation_deg` of its first (an object without poses may move). A parked robot is static scene to the odometry, so it is
+/// neither in the vo+oracle mask nor counted by CountOnMovingObjects (apply WithoutObjects).
+std::set<int> StaticObjectIds(const std::map<int, Trajectory>& object_trajectories, double max_offset_m = 0.01,
+                              double max_rotation_deg = 1.0);
+
+/// `instance_ids` (CV_16U) with the pixels of `ids` set to 0, the static scene.
+cv::Mat WithoutObjects(const cv::Mat& instance_ids, const std::set<int>& ids);
 
 }  // namespace doaslam::eval
