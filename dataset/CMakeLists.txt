@@ -7,6 +7,7 @@ doaslam_add_library(NAME dataset
     src/calibration.cpp
     src/doa_estimates.cpp
     src/doa_groundtruth.cpp
+    src/doa_weights.cpp
     src/image_io.cpp
     src/objects.cpp
     src/scenario.cpp

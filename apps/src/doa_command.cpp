@@ -9,11 +9,13 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "doaslam/audio/audio_signal.hpp"
 #include "doaslam/dataset/audio_io.hpp"
 #include "doaslam/dataset/calibration.hpp"
+#include "doaslam/dataset/doa_weights.hpp"
 #include "doaslam/dataset/sequence.hpp"
 #include "doaslam/dataset/text_file.hpp"
 #include "doaslam/doa/make_localizer.hpp"
@@ -123,29 +125,28 @@ void RunDoa(const DoaArgs& args) {
   const Recording rec = LoadRecording(args, options.stft.sample_rate_hz);
   auto localizer = MakeDoaLocalizer(rec.array, options);
 
-  std::string doa_text, weights_text;
+  std::string doa_text;
   const bool want_weights = !args.weights.empty();
+  dataset::DoaWeightTable weights;
+  std::vector<Eigen::VectorXf> weight_columns;
   if (want_weights) {
-    weights_text = "timestamp_s";
     for (int i = 0; i < localizer->Grid().NumAzimuths(); ++i) {
-      // to the micro-degree, so that the candidate at 0 is not printed as -3.2e-15 (+0.0 clears -0)
+      // to the micro-degree, so that the candidate at 0 is not written as -3.2e-15 (+0.0 clears -0)
       const double deg = localizer->Grid().azimuth_rad[i] * 180.0 / std::numbers::pi;
-      weights_text += "," + Fmt("%g", std::round(deg * 1e6) / 1e6 + 0.0);
+      weights.azimuth_deg.push_back(std::round(deg * 1e6) / 1e6 + 0.0);
     }
-    weights_text += "\n";
   }
   long long frames = 0, detections = 0;
   const auto on_frame = [&](const DoaFrame& frame) {
-    const std::string t = Fmt("%.6f", rec.t_first_sample_s + frame.t_s);
+    const double t_s = rec.t_first_sample_s + frame.t_s;
+    const std::string t = Fmt("%.6f", t_s);
     for (const auto& peak : frame.peaks) {
       doa_text += t + " " + Fmt("%.1f", peak.azimuth_rad * 180.0 / std::numbers::pi) + " " +
                   Fmt("%.4f", peak.weight) + "\n";
     }
     if (want_weights) {
-      weights_text += t;
-      for (Eigen::Index i = 0; i < frame.weights.size(); ++i)
-        weights_text += "," + Fmt("%.5g", frame.weights[i]);
-      weights_text += "\n";
+      weights.t_s.push_back(t_s);
+      weight_columns.push_back(frame.weights);
     }
     ++frames;
     detections += static_cast<long long>(frame.peaks.size());
@@ -157,7 +158,13 @@ void RunDoa(const DoaArgs& args) {
                     on_frame);
   }
   dataset::WriteTextFile(args.output, doa_text);
-  if (want_weights) dataset::WriteTextFile(args.weights, weights_text);
+  if (want_weights) {
+    weights.weights.resize(localizer->Grid().NumAzimuths(), static_cast<Eigen::Index>(weight_columns.size()));
+    for (std::size_t k = 0; k < weight_columns.size(); ++k) {
+      weights.weights.col(static_cast<Eigen::Index>(k)) = weight_columns[k];
+    }
+    dataset::WriteDoaWeightTable(args.weights, weights);
+  }
   std::cout << ToString(options.method) << ": " << frames << " frames, " << detections
             << " detections over " << Fmt("%.2f", rec.audio.Duration_s()) << " s -> " << args.output
             << "\n";
@@ -179,7 +186,7 @@ void RegisterDoaCommand(CLI::App& app) {
   cmd->add_option("--bins", args->bins, "STFT band LO:HI, 0-based inclusive (default 1:63)");
   cmd->add_option("-o,--output", args->output, "Detections: 'timestamp_s azimuth_deg weight' lines")
       ->capture_default_str();
-  cmd->add_option("--weights", args->weights, "CSV of the full weight map per frame");
+  cmd->add_option("--weights", args->weights, "CSV of the full weight map per frame (exact; `doaslam run --doa` reuses it)");
   cmd->add_option("--sources", args->sources,
                   "speech (talkers who pause) | robots (stationary motor noise, as doaslam run)")
       ->capture_default_str();

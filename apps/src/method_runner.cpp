@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <future>
+#include <numbers>
 #include <set>
 #include <tuple>
 
@@ -148,6 +149,10 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
     throw InputError("method vo+oracle needs ground-truth masks (mask.txt), and '" + seq.Dir().string() +
                      "' has none");
   }
+  if (method.UsesDoa() && !cal.array) {
+    throw InputError("method '" + method.Name() + "' needs the microphone array: '" + seq.Dir().string() +
+                     "' has no array block in its calibration");
+  }
   std::optional<AudioSignal> audio;
   if (method.UsesDoa() && !request.doa) {
     if (!seq.HasAudio()) {
@@ -155,10 +160,6 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
                        "' has no audio.wav");
     }
     audio = seq.LoadAudio(request.pipeline.doa.stft.sample_rate_hz);
-  }
-  if (method.UsesDoa() && !cal.array) {
-    throw InputError("method '" + method.Name() + "' needs the microphone array: '" + seq.Dir().string() +
-                     "' has no array block in its calibration");
   }
   if (!request.masks_dir.empty()) std::filesystem::create_directories(request.masks_dir);
 
@@ -307,6 +308,36 @@ std::vector<DoaFrame> DoaFramesFromEstimates(const std::vector<dataset::DoaEstim
   for (const auto& e : estimates) {
     if (frames.empty() || frames.back().t_s != e.t_s) frames.push_back({.t_s = e.t_s});
     frames.back().peaks.push_back({e.azimuth_deg * 3.14159265358979323846 / 180.0, e.weight});
+  }
+  return frames;
+}
+
+std::vector<DoaFrame> DoaFramesFromWeights(const dataset::DoaWeightTable& table, const CandidateGrid& grid,
+                                           const PeakOptions& peaks, const std::filesystem::path& file) {
+  const auto deg = [](double rad) { return rad * 180.0 / std::numbers::pi; };
+  const auto n = static_cast<std::size_t>(grid.NumAzimuths());
+  bool same = table.azimuth_deg.size() == n;
+  for (std::size_t i = 0; same && i < n; ++i) {
+    same = std::abs(table.azimuth_deg[i] - deg(grid.azimuth_rad[static_cast<Eigen::Index>(i)])) < 1e-4;
+  }
+  if (!same) {
+    const auto range = [](std::size_t count, double first, double last) {
+      char text[96];
+      std::snprintf(text, sizeof(text), "%zu azimuths from %g to %g deg", count, first, last);
+      return std::string(text);
+    };
+    throw InputError(file.string() + ": the weight map has " +
+                     (table.azimuth_deg.empty() ? std::string("no azimuths")
+                                                : range(table.azimuth_deg.size(), table.azimuth_deg.front(),
+                                                        table.azimuth_deg.back())) +
+                     "; the localiser's candidates are " +
+                     range(n, deg(grid.azimuth_rad[0]), deg(grid.azimuth_rad[grid.NumAzimuths() - 1])));
+  }
+  std::vector<DoaFrame> frames(table.t_s.size());
+  for (std::size_t j = 0; j < frames.size(); ++j) {
+    frames[j].t_s = table.t_s[j];
+    frames[j].weights = table.weights.col(static_cast<Eigen::Index>(j));
+    PickPeaks(frames[j].weights, grid, peaks, frames[j].peaks);
   }
   return frames;
 }

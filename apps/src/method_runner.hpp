@@ -4,6 +4,7 @@
 // dataset, feeds the fusion pipeline, and gathers what `run` writes and the leaderboard scores.
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
@@ -12,6 +13,7 @@
 #include <opencv2/core.hpp>
 
 #include "doaslam/dataset/doa_estimates.hpp"
+#include "doaslam/dataset/doa_weights.hpp"
 #include "doaslam/dataset/sequence.hpp"
 #include "doaslam/eval/mask_metrics.hpp"
 #include "doaslam/eval/report.hpp"
@@ -89,5 +91,12 @@ std::string FrameStatsCsv(const RunOutput& output);
 
 /// doa.txt lines grouped into DOA frames (peaks only), for RunRequest::doa.
 std::vector<DoaFrame> DoaFramesFromEstimates(const std::vector<dataset::DoaEstimate>& estimates);
+
+/// The frames of a weight map (`doaslam doa --weights`) with their whole weights, and peaks picked
+/// from them as the localiser picks them (`peaks`), for RunRequest::doa: the zones then grow as
+/// in a run that localises the audio itself. Throws InputError naming `file` when the table's
+/// azimuths are not the candidates of `grid` (to 1e-4 deg).
+std::vector<DoaFrame> DoaFramesFromWeights(const dataset::DoaWeightTable& table, const CandidateGrid& grid,
+                                           const PeakOptions& peaks, const std::filesystem::path& file);
 
 }  // namespace doaslam::apps

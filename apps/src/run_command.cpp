@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "doaslam/dataset/doa_estimates.hpp"
+#include "doaslam/dataset/doa_weights.hpp"
 #include "doaslam/dataset/sequence.hpp"
 #include "doaslam/dataset/text_file.hpp"
 #include "doaslam/dataset/trajectory_io.hpp"
@@ -85,7 +86,16 @@ void Run(const RunArgs& args) {
   for (const auto& w : seq.Warnings()) std::cerr << w << "\n";
   RunRequest request{.method = method, .masks_dir = args.masks, .source_radius_m = args.source_radius_m};
   request.pipeline.realtime = args.realtime;
-  if (!args.doa.empty()) request.doa = DoaFramesFromEstimates(dataset::ReadDoaEstimates(args.doa));
+  if (!args.doa.empty()) {
+    // a weight map keeps what the adaptive zones grow over; a doa.txt only the peaks
+    if (!dataset::IsDoaWeightTable(args.doa)) {
+      request.doa = DoaFramesFromEstimates(dataset::ReadDoaEstimates(args.doa));
+    } else if (const auto& array = seq.GetCalibration().array) {
+      request.doa = DoaFramesFromWeights(dataset::ReadDoaWeightTable(args.doa),
+                                         MakeCandidateGrid(*array, request.pipeline.doa.grid),
+                                         request.pipeline.doa.peaks, args.doa);
+    }
+  }
   std::unique_ptr<ProgressBar> bar;
   const RunOutput out = RunOnSequence(seq, request, [&](std::size_t done, std::size_t total) {
     if (!bar) bar = std::make_unique<ProgressBar>(request.method.Name(), total);
@@ -111,7 +121,7 @@ void RegisterRunCommand(CLI::App& app) {
   cmd->add_option("--calibration", args->calibration, "calibration.yaml to use instead of the folder's")
       ->check(CLI::ExistingFile);
   cmd->add_option("--masks", args->masks, "Folder for the exclusion mask of every image (PNG)");
-  cmd->add_option("--doa", args->doa, "doa.txt to use instead of running DOA on the audio")
+  cmd->add_option("--doa", args->doa, "DOA to use instead of running it on the audio: the weight map of `doaslam doa --sources robots --weights` (the same zones as a run on the audio) or a doa.txt (peaks only: zones do not grow over the weights)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--source-radius", args->source_radius_m,
                   "Half-width (m) of the sounding robots for doaslam's range-aware zones (default: "

@@ -81,7 +81,7 @@ TEST(DoaCli, WavAt16kAnd48kFindsTheTalker) {
     EXPECT_EQ(std::count(rows[0].begin(), rows[0].end(), ','), 72);
     EXPECT_EQ(rows[0].substr(0, 16), "timestamp_s,-175");
     EXPECT_TRUE(Contains(rows[0], ",-5,0,5,")) << "the candidate on the axis is 0: " << rows[0];
-    EXPECT_EQ(rows[1].substr(0, 9), "0.008000,");  // centre of the first 256-sample frame
+    EXPECT_EQ(rows[1].substr(0, 6), "0.008,");  // centre of the first 256-sample frame
     EXPECT_FALSE(std::filesystem::exists(out.string() + ".tmp"));
   }
 }
@@ -157,7 +157,7 @@ TEST(DoaCli, SequenceUsesAudioStartAndCalibration) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto rows = Lines(weights);
   ASSERT_GE(rows.size(), 2u);
-  EXPECT_EQ(rows[1].substr(0, 11), "999.995500,");  // audio start 999.9875 s + 8 ms
+  EXPECT_NEAR(std::stod(rows[1].substr(0, rows[1].find(','))), 999.9955, 1e-9);  // audio start 999.9875 s + 8 ms
 }
 
 TEST(DoaCli, BadInputExitsWith2AndSaysWhy) {

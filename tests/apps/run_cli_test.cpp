@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) doaslam authors
-// `doaslam run --method vo` end to end on the TUM slice, and its input checks (exit code 2).
+// `doaslam run --method vo` end to end on the TUM slice, and its input checks (exit code 2);
+// `doaslam run --doa` with a weight map from `doaslam doa`.
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -117,6 +119,64 @@ TEST(RunCli, SequenceWithoutDepthExitsWith2) {
       Doaslam("run " + seq.string() + " --method vo -o " + (dir.Path() / "t.txt").string());
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_TRUE(Contains(run.output, "depth")) << run.output;
+}
+
+std::string ReadAll(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The weight map of `doaslam doa --sources robots` gives `doaslam run --doa` what a run on the
+// audio has: the same adaptive zones, so the same trajectory byte for byte. A doa.txt gives only
+// the peaks, from which the zones cannot grow over the weights. A map of another grid is refused.
+TEST(RunCli, DoaWeightMapReproducesTheRunOnTheAudio) {
+  testing::TempDir dir;
+  const auto seq = dir.Path() / "mo3";
+  CliRun sim = Doaslam("simulate mo3 --duration 3 --width 320 --height 240 -o " + seq.string());
+  ASSERT_EQ(sim.exit_code, 0) << sim.output;
+  const auto weights = dir.Path() / "weights.csv", peaks = dir.Path() / "doa.txt";
+  CliRun doa = Doaslam("doa " + seq.string() + " --sources robots -o " + peaks.string() + " --weights " +
+                       weights.string());
+  ASSERT_EQ(doa.exit_code, 0) << doa.output;
+  const auto run = [&](const std::string& name, const std::string& extra) {
+    const auto traj = dir.Path() / (name + ".txt");
+    const CliRun r = Doaslam("run " + seq.string() + " --method doaslam -o " + traj.string() + " --stats " +
+                             (dir.Path() / (name + ".csv")).string() + extra);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return ReadAll(traj);
+  };
+  const std::string on_audio = run("audio", ""), from_map = run("map", " --doa " + weights.string()),
+                    from_peaks = run("peaks", " --doa " + peaks.string());
+  ASSERT_GT(CountLines(dir.Path() / "audio.txt"), 50);
+  EXPECT_EQ(from_map, on_audio);
+  // the masked pixels of the sounding robot (last column of the stats) are the same with the
+  // map, not with the peaks alone
+  const auto masked_px = [&](const std::string& name) {
+    std::ifstream in(dir.Path() / (name + ".csv"));
+    std::string line;
+    std::getline(in, line);
+    long long total = 0;
+    while (std::getline(in, line)) {
+      const auto comma = line.rfind(',');
+      if (comma + 1 < line.size()) total += std::stoll(line.substr(comma + 1));
+    }
+    return total;
+  };
+  EXPECT_GT(masked_px("audio"), 0);
+  EXPECT_EQ(masked_px("map"), masked_px("audio"));
+  EXPECT_NE(masked_px("peaks"), masked_px("audio"));
+  EXPECT_NE(from_peaks, on_audio);
+
+  const auto other = dir.Write("other.csv", "timestamp_s,-90,0,90\n0.5,0.2,0.5,0.3\n");
+  const CliRun bad = Doaslam("run " + seq.string() + " --method doaslam --doa " + other.string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(Contains(bad.output, other.string() + ": the weight map has 3 azimuths from -90 to 90 deg; the "
+                                   "localiser's candidates are 72 azimuths from -175 to 180 deg"))
+      << bad.output;
+  const auto broken = dir.Write("broken.csv", "timestamp_s,-90,0,90\n0.5,0.2,0.5\n");
+  const CliRun bad_row = Doaslam("run " + seq.string() + " --method doaslam --doa " + broken.string());
+  EXPECT_EQ(bad_row.exit_code, 2);
+  EXPECT_TRUE(Contains(bad_row.output, broken.string() + ":2: expected 4 numbers, got 3")) << bad_row.output;
 }
 
 }  // namespace

@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "doaslam/dataset/audio_io.hpp"
+#include "doaslam/dataset/doa_estimates.hpp"
 #include "doaslam/dataset/doa_groundtruth.hpp"
+#include "doaslam/dataset/doa_weights.hpp"
 #include "doaslam/dataset/trajectory_io.hpp"
 #include "doaslam/dataset/tum_list.hpp"
 #include "doaslam/error.hpp"
@@ -39,6 +41,8 @@ void Parse(const std::filesystem::path& path) {
     ReadDoaGroundTruth(path);
   } else if (name == "audio.txt") {
     ReadAudioStamp(path);
+  } else if (name == "weights.csv") {
+    ReadDoaWeightTable(path);
   } else {
     ReadTumList(path);
   }
@@ -85,7 +89,19 @@ INSTANTIATE_TEST_SUITE_P(
                 "2: timestamp 0.1 is not at or after the previous one"},
         BadCase{"doa_range", "doa_groundtruth.txt", "0.1 1 10 0 0\n", "1: range_m 0 must be > 0"},
         BadCase{"audio_rate", "audio.txt", "# c\n0.0 -16000\n", "2: sample_rate_hz must be > 0"},
-        BadCase{"audio_fields", "audio.txt", "0.0\n", "1: expected 2 numbers, got 1"}),
+        BadCase{"audio_fields", "audio.txt", "0.0\n", "1: expected 2 numbers, got 1"},
+        BadCase{"weights_header", "weights.csv", "0.1,0.5,0.5,0.5\n",
+                "1: expected the header 'timestamp_s,<azimuth_deg>,...' of a DOA weight map"},
+        BadCase{"weights_azimuth", "weights.csv", "timestamp_s,-90,x,90\n",
+                "1: azimuth of column 3: expected a number, got 'x'"},
+        BadCase{"weights_columns", "weights.csv", "timestamp_s,0,90\n",
+                "1: expected at least 3 azimuth columns, got 2"},
+        BadCase{"weights_row", "weights.csv", "timestamp_s,-90,0,90\n0.1,0.2,0.3\n",
+                "2: expected 4 numbers, got 3"},
+        BadCase{"weights_negative", "weights.csv", "timestamp_s,-90,0,90\n0.1,0.2,-0.3,0.5\n",
+                "2: weight of column 3 is -0.3; weights must be >= 0"},
+        BadCase{"weights_order", "weights.csv", "timestamp_s,-90,0,90\n0.2,0,0,1\n\n0.2,0,0,1\n",
+                "4: timestamp 0.2 is not after the previous one"}),
     [](const auto& info) { return info.param.name; });
 
 TEST(TextParsers, AcceptTumSeparatorsCommentsAndCrLf) {
@@ -99,6 +115,29 @@ TEST(TextParsers, AcceptTumSeparatorsCommentsAndCrLf) {
   // a quarter turn about z maps x to y
   EXPECT_TRUE((trajectory[1].world_from_body.linear() * Eigen::Vector3d::UnitX())
                   .isApprox(Eigen::Vector3d::UnitY(), 1e-6));
+}
+
+TEST(DoaWeightTable, RoundTripsBitForBit) {
+  TempDir dir;
+  DoaWeightTable table;
+  for (int i = 0; i < 72; ++i) table.azimuth_deg.push_back(-175.0 + 5.0 * i);
+  for (int j = 0; j < 40; ++j) table.t_s.push_back(1305031102.175304 + 0.008 * j);
+  table.weights = Eigen::MatrixXf::Random(72, 40).cwiseAbs() / 7.0f;
+  table.weights(3, 5) = 1e-30f;
+  table.weights(4, 5) = 0.0f;
+  const auto file = dir.Path() / "w.csv";
+  WriteDoaWeightTable(file, table);
+  ASSERT_TRUE(IsDoaWeightTable(file));
+  const DoaWeightTable back = ReadDoaWeightTable(file);
+  EXPECT_EQ(back.azimuth_deg, table.azimuth_deg);
+  EXPECT_EQ(back.t_s, table.t_s);
+  ASSERT_EQ(back.weights.rows(), 72);
+  ASSERT_EQ(back.weights.cols(), 40);
+  EXPECT_TRUE((back.weights.array() == table.weights.array()).all());
+
+  const auto doa = dir.Path() / "doa.txt";
+  WriteDoaEstimates(doa, {{0.1, 10.0, 0.2}});
+  EXPECT_FALSE(IsDoaWeightTable(doa));
 }
 
 TEST(TextParsers, MissingFileIsAnIoError) {
