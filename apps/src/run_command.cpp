@@ -86,6 +86,9 @@ void Run(const RunArgs& args) {
   for (const auto& w : seq.Warnings()) std::cerr << w << "\n";
   RunRequest request{.method = method, .masks_dir = args.masks, .source_radius_m = args.source_radius_m};
   request.pipeline.realtime = args.realtime;
+  if (!args.doa.empty() && !method.UsesDoa()) {
+    throw InputError("--doa " + args.doa + ": method '" + method.Name() + "' uses no DOA (zone methods do: vo+doa, doaslam, doaslam+depth)");
+  }
   if (!args.doa.empty()) {
     // a weight map keeps what the adaptive zones grow over; a doa.txt only the peaks
     if (!dataset::IsDoaWeightTable(args.doa)) {

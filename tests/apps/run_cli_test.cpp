@@ -53,6 +53,16 @@ TEST(RunCli, VoOnTheTumSliceWritesAPosePerFrameAndStats) {
   EXPECT_EQ(CountLines(stats), 115);  // header + one line per frame
 }
 
+TEST(RunCli, DoaForAMethodWithoutZonesIsBadUsage) {
+  testing::TempDir dir;
+  const auto doa = dir.Write("doa.txt", "# timestamp_s azimuth_deg weight\n1305031102.2 10 0.2\n");
+  const CliRun run = Doaslam("run " + kSlice.string() + " --method vo+oracle --doa " + doa.string() + " -o " +
+                             (dir.Path() / "traj.txt").string());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(Contains(run.output, "--doa " + doa.string() + ": method 'vo+oracle' uses no DOA")) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.Path() / "traj.txt"));
+}
+
 TEST(RunCli, UnknownMethodIsBadUsage) {
   const CliRun run = Doaslam("run " + kSlice.string() + " --method orbslam");
   EXPECT_EQ(run.exit_code, 2);
