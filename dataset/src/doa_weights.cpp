@@ -50,7 +50,9 @@ DoaWeightTable ReadDoaWeightTable(const std::filesystem::path& file) {
   const std::size_t n = table.azimuth_deg.size();
   std::vector<float> values;
   double previous_t_s = -std::numeric_limits<double>::infinity();
-  const std::string_view rows = std::string_view(content).substr(std::min(content.size(), header.size() + 1));
+  const std::size_t header_end = content.find('\n');
+  const std::string_view rows =
+      header_end == std::string::npos ? std::string_view() : std::string_view(content).substr(header_end + 1);
   for (auto line : detail::DataLines(rows)) {
     ++line.number;  // counted from the line after the header
     const auto v = detail::ParseNumbers(line, file, n + 1);

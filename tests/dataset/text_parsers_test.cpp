@@ -135,6 +135,16 @@ TEST(DoaWeightTable, RoundTripsBitForBit) {
   ASSERT_EQ(back.weights.cols(), 40);
   EXPECT_TRUE((back.weights.array() == table.weights.array()).all());
 
+  // Windows line ends read the same, and errors keep their line numbers
+  const auto crlf = dir.Write("crlf.csv", "timestamp_s,-90,0,90\r\n0.1,0.2,0.5,0.3\r\n0.2,0.1,0.6,0.3\r\n");
+  const DoaWeightTable small = ReadDoaWeightTable(crlf);
+  EXPECT_EQ(small.azimuth_deg, (std::vector<double>{-90, 0, 90}));
+  EXPECT_EQ(small.t_s, (std::vector<double>{0.1, 0.2}));
+  EXPECT_EQ(small.weights(1, 1), 0.6f);
+  const auto bad = dir.Write("bad.csv", "timestamp_s,-90,0,90\r\n0.1,0.2,0.5,0.3\r\n0.2,0.1,-0.6,0.3\r\n");
+  ExpectErrorContaining<InputError>([&] { ReadDoaWeightTable(bad); },
+                                    {bad.string() + ":3: weight of column 3 is -0.6"});
+
   const auto doa = dir.Path() / "doa.txt";
   WriteDoaEstimates(doa, {{0.1, 10.0, 0.2}});
   EXPECT_FALSE(IsDoaWeightTable(doa));
