@@ -11,6 +11,20 @@
 
 namespace doaslam::eval {
 
+namespace {
+
+// CV_8U, 255 where `instance_ids` (CV_16U) holds one of `ids`; instance 0 is the background and
+// ids outside [1, 65535] mark nothing
+cv::Mat PixelsOf(const cv::Mat& instance_ids, const std::set<int>& ids) {
+  cv::Mat pixels(instance_ids.size(), CV_8UC1, cv::Scalar(0));
+  for (int id : ids) {
+    if (id > 0 && id <= 0xffff) pixels |= instance_ids == id;
+  }
+  return pixels;
+}
+
+}  // namespace
+
 void MaskScores::Add(const cv::Mat& predicted, const cv::Mat& instance_ids,
                      const std::set<int>& target_ids) {
   if (predicted.type() != CV_8UC1 || instance_ids.type() != CV_16UC1) {
@@ -22,10 +36,7 @@ void MaskScores::Add(const cv::Mat& predicted, const cv::Mat& instance_ids,
                      std::to_string(instance_ids.cols) + "x" + std::to_string(instance_ids.rows));
   }
   // whole-image comparisons and counts, which OpenCV vectorises
-  cv::Mat truth(instance_ids.size(), CV_8UC1, cv::Scalar(0));
-  for (int id : target_ids) {
-    if (id > 0 && id <= 0xffff) truth |= instance_ids == id;  // instance 0 is the background
-  }
+  const cv::Mat truth = PixelsOf(instance_ids, target_ids);
   const cv::Mat is_predicted = predicted != 0;
   predicted_px += static_cast<std::size_t>(cv::countNonZero(is_predicted));
   truth_px += static_cast<std::size_t>(cv::countNonZero(truth));
@@ -67,9 +78,7 @@ std::set<int> StaticObjectIds(const std::map<int, Trajectory>& object_trajectori
 cv::Mat WithoutObjects(const cv::Mat& instance_ids, const std::set<int>& ids) {
   if (instance_ids.type() != CV_16UC1) throw InputError("instance mask must be 16-bit");
   cv::Mat out = instance_ids.clone();
-  for (int id : ids) {
-    if (id > 0 && id <= 0xffff) out.setTo(0, instance_ids == id);
-  }
+  out.setTo(0, PixelsOf(instance_ids, ids));
   return out;
 }
 
