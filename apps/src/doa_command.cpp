@@ -127,15 +127,7 @@ void RunDoa(const DoaArgs& args) {
 
   std::string doa_text;
   const bool want_weights = !args.weights.empty();
-  dataset::DoaWeightTable weights;
-  std::vector<Eigen::VectorXf> weight_columns;
-  if (want_weights) {
-    for (int i = 0; i < localizer->Grid().NumAzimuths(); ++i) {
-      // to the micro-degree, so that the candidate at 0 is not written as -3.2e-15 (+0.0 clears -0)
-      const double deg = localizer->Grid().azimuth_rad[i] * 180.0 / std::numbers::pi;
-      weights.azimuth_deg.push_back(std::round(deg * 1e6) / 1e6 + 0.0);
-    }
-  }
+  dataset::DoaWeightTableBuilder weights(localizer->Grid().azimuth_rad);
   long long frames = 0, detections = 0;
   const auto on_frame = [&](const DoaFrame& frame) {
     const double t_s = rec.t_first_sample_s + frame.t_s;
@@ -144,10 +136,7 @@ void RunDoa(const DoaArgs& args) {
       doa_text += t + " " + Fmt("%.1f", peak.azimuth_rad * 180.0 / std::numbers::pi) + " " +
                   Fmt("%.4f", peak.weight) + "\n";
     }
-    if (want_weights) {
-      weights.t_s.push_back(t_s);
-      weight_columns.push_back(frame.weights);
-    }
+    if (want_weights) weights.Add(t_s, frame.weights);
     ++frames;
     detections += static_cast<long long>(frame.peaks.size());
   };
@@ -158,13 +147,7 @@ void RunDoa(const DoaArgs& args) {
                     on_frame);
   }
   dataset::WriteTextFile(args.output, doa_text);
-  if (want_weights) {
-    weights.weights.resize(localizer->Grid().NumAzimuths(), static_cast<Eigen::Index>(weight_columns.size()));
-    for (std::size_t k = 0; k < weight_columns.size(); ++k) {
-      weights.weights.col(static_cast<Eigen::Index>(k)) = weight_columns[k];
-    }
-    dataset::WriteDoaWeightTable(args.weights, weights);
-  }
+  if (want_weights) dataset::WriteDoaWeightTable(args.weights, weights.Build());
   std::cout << ToString(options.method) << ": " << frames << " frames, " << detections
             << " detections over " << Fmt("%.2f", rec.audio.Duration_s()) << " s -> " << args.output
             << "\n";

@@ -19,6 +19,7 @@
 
 #include "commands.hpp"
 #include "doaslam/dataset/doa_estimates.hpp"
+#include "doaslam/dataset/doa_weights.hpp"
 #include "doaslam/dataset/image_io.hpp"
 #include "doaslam/dataset/text_file.hpp"
 #include "doaslam/dataset/trajectory_io.hpp"
@@ -115,27 +116,9 @@ struct CachedRun {
   Trajectory trajectory;
   std::vector<dataset::DoaEstimate> doa;
   nlohmann::json info;  // timings, frames, lost, zones counts, failure
-  std::optional<eval::DoaWeightMap> weights;
+  std::optional<dataset::DoaWeightTable> weights;
   cv::Mat sample_frame;
 };
-
-void SaveWeights(const fs::path& file, const eval::DoaWeightMap& w) {
-  nlohmann::json j{{"method", w.method}, {"t_s", w.t_s},
-                   {"azimuth_rad", std::vector<double>(w.azimuth_rad.data(), w.azimuth_rad.data() + w.azimuth_rad.size())},
-                   {"rows", w.weights.rows()}, {"cols", w.weights.cols()},
-                   {"weights", std::vector<float>(w.weights.data(), w.weights.data() + w.weights.size())}};
-  dataset::WriteTextFile(file, j.dump());
-}
-
-eval::DoaWeightMap LoadWeights(const fs::path& file) {
-  const auto j = nlohmann::json::parse(dataset::ReadTextFile(file));
-  eval::DoaWeightMap w{.method = j["method"], .t_s = j["t_s"].get<std::vector<double>>()};
-  const auto az = j["azimuth_rad"].get<std::vector<double>>();
-  w.azimuth_rad = Eigen::Map<const Eigen::VectorXd>(az.data(), static_cast<Eigen::Index>(az.size()));
-  const auto values = j["weights"].get<std::vector<float>>();
-  w.weights = Eigen::Map<const Eigen::MatrixXf>(values.data(), j["rows"].get<Eigen::Index>(), j["cols"].get<Eigen::Index>());
-  return w;
-}
 
 // Runs the task unless its cache is complete; returns the cached products.
 CachedRun RunOrLoad(const Task& task, const std::function<void(std::size_t, std::size_t)>& progress) {
@@ -152,7 +135,7 @@ CachedRun RunOrLoad(const Task& task, const std::function<void(std::size_t, std:
       const RunOutput out = RunOnSequence(seq, request, progress);
       dataset::WriteTumTrajectory(task.run_dir / "traj.txt", out.trajectory);
       if (task.method.UsesDoa()) dataset::WriteDoaEstimates(task.run_dir / "doa.txt", out.doa);
-      if (out.weights && !out.weights->t_s.empty()) SaveWeights(task.run_dir / "weights.json", *out.weights);
+      if (out.weights && !out.weights->t_s.empty()) dataset::WriteDoaWeightTable(task.run_dir / "weights.csv", *out.weights);
       if (!out.sample_frame.empty()) dataset::WritePng(task.run_dir / "sample.png", out.sample_frame);
       const StateCounts counts = CountStates(out.frames);
       const auto& t = out.timings;
@@ -173,7 +156,7 @@ CachedRun RunOrLoad(const Task& task, const std::function<void(std::size_t, std:
   run.info = nlohmann::json::parse(dataset::ReadTextFile(task.run_dir / "info.json"));
   if (fs::exists(task.run_dir / "traj.txt")) run.trajectory = dataset::ReadTumTrajectory(task.run_dir / "traj.txt");
   if (fs::exists(task.run_dir / "doa.txt")) run.doa = dataset::ReadDoaEstimates(task.run_dir / "doa.txt");
-  if (fs::exists(task.run_dir / "weights.json")) run.weights = LoadWeights(task.run_dir / "weights.json");
+  if (fs::exists(task.run_dir / "weights.csv")) run.weights = dataset::ReadDoaWeightTable(task.run_dir / "weights.csv");
   if (fs::exists(task.run_dir / "sample.png")) run.sample_frame = dataset::ReadRgb(task.run_dir / "sample.png");
   return run;
 }
@@ -300,7 +283,10 @@ void RunLeaderboard(const LeaderboardArgs& args) {
       if (!runs[i].trajectory.empty()) section.estimates.push_back({tasks[i].method.Name(), runs[i].trajectory});
       if (ate) section.ate.push_back({tasks[i].method.Name(), *ate});
       const bool main_method = tasks[i].method.mask == MaskSource::kAdaptiveZones && tasks[i].method.doa == DoaMethod::kDprtf;
-      if ((main_method || !section.doa) && runs[i].weights) section.doa = runs[i].weights;
+      if ((main_method || !section.doa) && runs[i].weights) {
+        section.doa = runs[i].weights;
+        section.doa_method = ToString(tasks[i].method.doa);
+      }
       if ((main_method || section.sample_frame.empty()) && !runs[i].sample_frame.empty()) {
         section.sample_frame = runs[i].sample_frame;
         section.sample_caption = "middle frame with the sound zones of " + tasks[i].method.Name() + " (red)";

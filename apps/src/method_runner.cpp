@@ -174,10 +174,10 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
   out.source_radius = source_radius;
   FusionPipeline pipeline(method, cal.camera, cal.cam_from_array, cal.array, options);
   if (score_zones) out.zones = eval::MaskScores{};
+  std::optional<dataset::DoaWeightTableBuilder> weights;
   if (request.keep_weights && method.UsesDoa()) {
-    out.weights = eval::DoaWeightMap{.method = ToString(method.doa)};
+    weights.emplace(MakeCandidateGrid(*cal.array, request.pipeline.doa.grid).azimuth_rad);
   }
-  std::vector<Eigen::VectorXf> weight_columns;
   const std::size_t sample_index = frames.size() / 2;
   // image k with the instance ids of its mask, decoded on another thread while the image before
   // it is tracked (a one-image look-ahead): PNG decoding then overlaps the odometry
@@ -245,23 +245,14 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
       };
   const auto on_doa = [&](const DoaFrame& f) {
         for (const auto& p : f.peaks) out.doa.push_back({f.t_s, p.azimuth_rad * 180.0 / 3.14159265358979323846, p.weight});
-        if (out.weights) {
-          out.weights->t_s.push_back(f.t_s);
-          weight_columns.push_back(f.weights);
-        }
+        if (weights) weights->Add(f.t_s, f.weights);
       };
   const double audio_start_s = seq.AudioStart() ? seq.AudioStart()->t_first_sample_s : 0.0;
   out.timings = request.doa
                     ? pipeline.RunWithDoa(*request.doa, audio_start_s, interval_s, next_image, on_frame)
                     : pipeline.Run(audio ? &*audio : nullptr, audio_start_s, interval_s, next_image,
                                    on_frame, on_doa);
-  if (out.weights && !weight_columns.empty()) {
-    const auto rows = weight_columns.front().size();
-    out.weights->weights.resize(rows, static_cast<Eigen::Index>(weight_columns.size()));
-    for (std::size_t k = 0; k < weight_columns.size(); ++k) out.weights->weights.col(static_cast<Eigen::Index>(k)) = weight_columns[k];
-    const auto grid = MakeCandidateGrid(*cal.array, request.pipeline.doa.grid);
-    out.weights->azimuth_rad = grid.azimuth_rad;
-  }
+  if (weights) out.weights = weights->Build();
   return out;
 }
 

@@ -16,7 +16,6 @@
 #include "doaslam/dataset/doa_weights.hpp"
 #include "doaslam/dataset/sequence.hpp"
 #include "doaslam/eval/mask_metrics.hpp"
-#include "doaslam/eval/report.hpp"
 #include "doaslam/fusion/pipeline.hpp"
 
 namespace doaslam::apps {
@@ -52,7 +51,7 @@ struct RunOutput {
   std::vector<vo::FrameResult> frames;        // per image
   std::vector<std::optional<FrameTruth>> truth;  // per image; empty entries without a mask
   std::vector<dataset::DoaEstimate> doa;      // peaks of every DOA frame, sequence clock
-  std::optional<eval::DoaWeightMap> weights;  // with keep_weights and a DOA method
+  std::optional<dataset::DoaWeightTable> weights;  // with keep_weights and a DOA method
   PipelineTimings timings;
   std::optional<eval::MaskScores> zones;      // zones vs sounding objects' pixels (with masks)
   std::size_t inliers_on_moving = 0;          // inlier keypoints on moving objects (with masks)

@@ -3,7 +3,9 @@
 #include "doaslam/dataset/doa_weights.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
 
 #include "atomic_file.hpp"
@@ -26,6 +28,26 @@ std::string FormatFloat(float value) {
 }
 
 }  // namespace
+
+DoaWeightTableBuilder::DoaWeightTableBuilder(const Eigen::VectorXd& azimuth_rad) {
+  for (Eigen::Index i = 0; i < azimuth_rad.size(); ++i) {
+    const double deg = azimuth_rad[i] * 180.0 / std::numbers::pi;
+    azimuth_deg_.push_back(std::round(deg * 1e6) / 1e6 + 0.0);  // +0.0 clears -0
+  }
+}
+
+void DoaWeightTableBuilder::Add(double t_s, const Eigen::VectorXf& weights) {
+  DOASLAM_ASSERT(weights.size() == static_cast<Eigen::Index>(azimuth_deg_.size()), "one weight per candidate");
+  t_s_.push_back(t_s);
+  values_.insert(values_.end(), weights.data(), weights.data() + weights.size());
+}
+
+DoaWeightTable DoaWeightTableBuilder::Build() const {
+  return {.azimuth_deg = azimuth_deg_,
+          .t_s = t_s_,
+          .weights = Eigen::Map<const Eigen::MatrixXf>(values_.data(), static_cast<Eigen::Index>(azimuth_deg_.size()),
+                                                       static_cast<Eigen::Index>(t_s_.size()))};
+}
 
 bool IsDoaWeightTable(const std::filesystem::path& file) {
   return FirstLine(detail::ReadFile(file)).starts_with(kHeaderStart);

@@ -106,7 +106,7 @@ std::string AtePlot(const ReportSequence& seq, std::size_t index) {
 std::string DoaPlot(const ReportSequence& seq, std::size_t index) {
   const auto& map = *seq.doa;
   // weights as a heat map image: rows = azimuth from +180 (top) to -180 (bottom), columns = time
-  cv::Mat heat(static_cast<int>(map.azimuth_rad.size()), static_cast<int>(map.t_s.size()), CV_8UC1);
+  cv::Mat heat(static_cast<int>(map.azimuth_deg.size()), static_cast<int>(map.t_s.size()), CV_8UC1);
   const float peak = std::max(map.weights.maxCoeff(), 1e-12f);
   for (int r = 0; r < heat.rows; ++r) {
     for (int c = 0; c < heat.cols; ++c) {
@@ -131,7 +131,7 @@ std::string DoaPlot(const ReportSequence& seq, std::size_t index) {
   const double x0 = map.t_s.empty() ? 0.0 : map.t_s.front() - t0;
   const double x1 = map.t_s.empty() ? 1.0 : map.t_s.back() - t0;
   return detail::PlotSvg({.id = "doa" + std::to_string(index),
-                          .title = "DOA weights (" + map.method + ") with ground-truth sources",
+                          .title = "DOA weights (" + seq.doa_method + ") with ground-truth sources",
                           .x_label = "time (s)", .y_label = "azimuth (deg)", .width_px = 760,
                           .background_png = detail::Base64(dataset::EncodePng(colour)),
                           .x_min = x0, .x_max = x1 > x0 ? x1 : x0 + 1.0, .y_min = -180.0, .y_max = 180.0},

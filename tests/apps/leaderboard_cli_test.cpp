@@ -54,6 +54,7 @@ TEST(LeaderboardCli, SimulatedSequenceAllTablesReportAndCache) {
   ASSERT_EQ(second.exit_code, 0) << second.output;
   EXPECT_EQ(std::filesystem::last_write_time(info), stamp);
   EXPECT_EQ(Read(report / "leaderboard.csv").substr(0, 200), csv.substr(0, 200));
+  EXPECT_NE(Read(report / "report.html").find("DOA weights (dprtf)"), std::string::npos) << "from the cached map";
 
   // the same scenario at another seed: a row of its own, and the median over both seeds
   const auto other = tmp.Path() / "mo1-seed7";

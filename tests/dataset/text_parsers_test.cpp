@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) doaslam authors
 // Each bad line of a TUM-style text file is reported with file, line and what was expected.
+#include <cmath>
 #include <functional>
+#include <numbers>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -148,6 +150,23 @@ TEST(DoaWeightTable, RoundTripsBitForBit) {
   const auto doa = dir.Path() / "doa.txt";
   WriteDoaEstimates(doa, {{0.1, 10.0, 0.2}});
   EXPECT_FALSE(IsDoaWeightTable(doa));
+}
+
+TEST(DoaWeightTable, BuilderStacksFramesAsColumnsInDegrees) {
+  // the candidate at 0 comes out of a grid as a rounding residue; the table keeps 0
+  Eigen::VectorXd azimuth_rad(3);
+  azimuth_rad << -std::numbers::pi / 2, -1e-17, 5.0 * std::numbers::pi / 180.0;
+  DoaWeightTableBuilder builder(azimuth_rad);
+  builder.Add(0.008, Eigen::Vector3f(0.1f, 0.7f, 0.2f));
+  builder.Add(0.016, Eigen::Vector3f(0.3f, 0.3f, 0.4f));
+  const DoaWeightTable table = builder.Build();
+  EXPECT_EQ(table.azimuth_deg, (std::vector<double>{-90.0, 0.0, 5.0}));
+  EXPECT_FALSE(std::signbit(table.azimuth_deg[1]));
+  EXPECT_EQ(table.t_s, (std::vector<double>{0.008, 0.016}));
+  ASSERT_EQ(table.weights.rows(), 3);
+  ASSERT_EQ(table.weights.cols(), 2);
+  EXPECT_EQ(table.weights(1, 0), 0.7f);
+  EXPECT_EQ(table.weights(2, 1), 0.4f);
 }
 
 TEST(TextParsers, MissingFileIsAnIoError) {

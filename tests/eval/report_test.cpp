@@ -38,14 +38,15 @@ ReportSequence MakeSequence() {
   }
   seq.estimates = {{"vo", est}};
   seq.ate = {{"vo", ComputeAte(seq.groundtruth, est)}};
-  DoaWeightMap map{.method = "dprtf", .azimuth_rad = Eigen::VectorXd(72), .weights = Eigen::MatrixXf::Zero(72, 250)};
-  for (int i = 0; i < 72; ++i) map.azimuth_rad(i) = (-180.0 + 5.0 * (i + 1)) * std::numbers::pi / 180.0;
+  dataset::DoaWeightTable map{.weights = Eigen::MatrixXf::Zero(72, 250)};
+  for (int i = 0; i < 72; ++i) map.azimuth_deg.push_back(-180.0 + 5.0 * (i + 1));
   for (int k = 0; k < 250; ++k) {
     map.t_s.push_back(10.0 + 0.008 * k);
     map.weights(40, k) = 1.0f;
     seq.doa_groundtruth.push_back({10.0 + 0.008 * k, 1, 25.0, 0.0, 2.0});
   }
   seq.doa = map;
+  seq.doa_method = "dprtf";
   seq.sample_frame = cv::Mat(120, 160, CV_8UC3, cv::Scalar(40, 80, 120));
   seq.sample_caption = "frame 30 with sound zones";
   return seq;

@@ -18,6 +18,22 @@ struct DoaWeightTable {
   Eigen::MatrixXf weights;          // I x t_s.size()
 };
 
+/// Collects a localiser's weights frame by frame into a table.
+class DoaWeightTableBuilder {
+ public:
+  /// The candidates in radians; they are kept in degrees to the micro-degree, so that the
+  /// candidate at 0 is not written as -3.2e-15.
+  explicit DoaWeightTableBuilder(const Eigen::VectorXd& azimuth_rad);
+  /// One frame: its centre on the sequence clock and one weight per candidate.
+  void Add(double t_s, const Eigen::VectorXf& weights);
+  DoaWeightTable Build() const;
+
+ private:
+  std::vector<double> azimuth_deg_;
+  std::vector<double> t_s_;
+  std::vector<float> values_;  // column-major, one column per frame
+};
+
 /// True when the file's first line starts with "timestamp_s,", the header of a weight map (a
 /// doa.txt starts with "# timestamp_s"). Throws IoError when the file cannot be read.
 bool IsDoaWeightTable(const std::filesystem::path& file);

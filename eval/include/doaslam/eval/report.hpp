@@ -9,28 +9,21 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Core>
 #include <opencv2/core.hpp>
 
 #include "doaslam/dataset/doa_groundtruth.hpp"
+#include "doaslam/dataset/doa_weights.hpp"
 #include "doaslam/eval/trajectory_error.hpp"
 
 namespace doaslam::eval {
-
-/// DOA weights over time: column k holds the weights of the frame at t_s[k].
-struct DoaWeightMap {
-  std::string method;            // e.g. "dprtf"
-  std::vector<double> t_s;       // frame centres on the sequence clock
-  Eigen::VectorXd azimuth_rad;   // I candidate azimuths
-  Eigen::MatrixXf weights;       // I x t_s.size()
-};
 
 struct ReportSequence {
   std::string name;
   Trajectory groundtruth;                                  // camera-to-world
   std::vector<std::pair<std::string, Trajectory>> estimates;  // per method, camera-to-world
   std::vector<std::pair<std::string, AteResult>> ate;         // per method (alignment, errors)
-  std::optional<DoaWeightMap> doa;
+  std::optional<dataset::DoaWeightTable> doa;  // the weight map of the DOA method doa_method
+  std::string doa_method;                        // e.g. "dprtf"
   std::vector<dataset::DoaLabel> doa_groundtruth;
   cv::Mat sample_frame;        // BGR with the sound zones drawn, or empty
   std::string sample_caption;
