@@ -50,7 +50,7 @@ DoaWeightTable DoaWeightTableBuilder::Build() const {
 }
 
 bool IsDoaWeightTable(const std::filesystem::path& file) {
-  return FirstLine(detail::ReadFile(file)).starts_with(kHeaderStart);
+  return detail::ReadFirstLine(file).starts_with(kHeaderStart);
 }
 
 DoaWeightTable ReadDoaWeightTable(const std::filesystem::path& file) {

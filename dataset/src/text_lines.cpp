@@ -11,7 +11,9 @@
 
 namespace doaslam::dataset::detail {
 
-std::string ReadFile(const std::filesystem::path& path) {
+namespace {
+
+std::ifstream Open(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     std::error_code ec;
@@ -19,10 +21,25 @@ std::string ReadFile(const std::filesystem::path& path) {
     throw IoError("cannot open '" + path.string() + "'" +
                   (is_dir ? " (it is a directory)" : " (does the file exist?)"));
   }
+  return in;
+}
+
+}  // namespace
+
+std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream in = Open(path);
   std::ostringstream buffer;
   buffer << in.rdbuf();
   if (in.bad()) throw IoError("cannot read '" + path.string() + "'");
   return buffer.str();
+}
+
+std::string ReadFirstLine(const std::filesystem::path& path) {
+  std::ifstream in = Open(path);
+  std::string line;
+  std::getline(in, line);
+  if (in.bad()) throw IoError("cannot read '" + path.string() + "'");
+  return line;
 }
 
 std::vector<TextLine> DataLines(std::string_view content) {

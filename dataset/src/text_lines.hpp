@@ -18,6 +18,9 @@ struct TextLine {
 /// Reads a whole file; throws IoError naming the path when it cannot be opened or read.
 std::string ReadFile(const std::filesystem::path& path);
 
+/// The first line of a file without its '\n' (what a format check needs); throws like ReadFile.
+std::string ReadFirstLine(const std::filesystem::path& path);
+
 /// The data lines of a TUM-style text: blank lines and lines starting with '#' are skipped.
 std::vector<TextLine> DataLines(std::string_view content);
 
