@@ -7,6 +7,7 @@ configure_file(src/build_facts.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/buil
 add_executable(doaslam
   src/main.cpp
   src/bench_command.cpp
+  src/cli_util.cpp
   src/eval_command.cpp
   src/doa_command.cpp
   src/info_command.cpp

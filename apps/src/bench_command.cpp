@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
 #include "doaslam/dataset/scenario.hpp"
 #include "doaslam/dataset/sequence.hpp"
@@ -77,12 +78,6 @@ double Cpu_s(clockid_t clock) {
 double ThreadCpu_s() { return Cpu_s(CLOCK_THREAD_CPUTIME_ID); }
 double ProcessCpu_s() { return Cpu_s(CLOCK_PROCESS_CPUTIME_ID); }
 
-std::string Fmt(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), format, value);
-  return buffer;
-}
-
 // the built-in scenario `name`, with the --duration override, written to `dir` as simulate does
 void SimulateScenario(const BenchArgs& args, const std::filesystem::path& dir) {
   dataset::Scenario s = dataset::BuiltinScenario(args.scenario);
@@ -96,13 +91,7 @@ void SimulateScenario(const BenchArgs& args, const std::filesystem::path& dir) {
       throw InputError("--duration " + Fmt("%g", *args.duration_s) + ": " + e.what());
     }
   }
-  ProgressBar bar("simulate " + s.name, static_cast<std::size_t>(sim::NumFrames(s)));
-  const sim::GenerateOptions options{
-      .num_threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency())),
-      .scenario_label = args.scenario,
-      .scenario_note = note,
-      .progress = [&bar](int done, int) { bar.Update(static_cast<std::size_t>(done)); }};
-  sim::GenerateSequence(s, dir, options);
+  GenerateWithProgress(s, dir, {.num_threads = DefaultThreads(), .scenario_label = args.scenario, .scenario_note = note});
 }
 
 // why the DOA parts cannot run on `seq` (empty: they can)
@@ -237,7 +226,6 @@ json SequenceJson(const dataset::Sequence& seq, const std::string& label, double
           {"audio", seq.HasAudio()}};
 }
 
-std::string Fmt(const char* format, const json& value) { return Fmt(format, value.get<double>()); }
 
 void PrintTable(const json& r) {
   const json& s = r["sequence"];

@@ -11,16 +11,19 @@
 #include <string>
 #include <vector>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
 #include "doaslam/audio/audio_signal.hpp"
 #include "doaslam/dataset/audio_io.hpp"
 #include "doaslam/dataset/calibration.hpp"
+#include "doaslam/dataset/doa_estimates.hpp"
 #include "doaslam/dataset/doa_weights.hpp"
 #include "doaslam/dataset/sequence.hpp"
 #include "doaslam/dataset/text_file.hpp"
 #include "doaslam/doa/make_localizer.hpp"
 #include "doaslam/error.hpp"
 #include "doaslam/fusion/pipeline.hpp"
+#include "method_runner.hpp"
 
 namespace doaslam::apps {
 
@@ -68,6 +71,9 @@ struct Recording {
 Recording LoadRecording(const DoaArgs& args, double rate_hz) {
   Recording rec;
   if (!args.seq.empty()) {
+    if (!args.geometry.empty()) {
+      throw InputError("--geometry " + args.geometry + ": a sequence's calibration.yaml gives the array; --geometry is for --wav");
+    }
     const auto seq = dataset::Sequence::Open(args.seq);
     if (!seq.HasAudio()) throw InputError("sequence '" + args.seq + "' has no audio (audio.wav)");
     rec.array = seq.GetCalibration().array.value_or(AzureKinectArray());
@@ -98,12 +104,6 @@ Recording LoadRecording(const DoaArgs& args, double rate_hz) {
   return rec;
 }
 
-std::string Fmt(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), format, value);
-  return buffer;
-}
-
 void RunDoa(const DoaArgs& args) {
   if (args.seq.empty() == args.wav.empty()) {
     throw InputError("give either a sequence folder SEQ or --wav FILE.wav");
@@ -125,17 +125,13 @@ void RunDoa(const DoaArgs& args) {
   const Recording rec = LoadRecording(args, options.stft.sample_rate_hz);
   auto localizer = MakeDoaLocalizer(rec.array, options);
 
-  std::string doa_text;
+  std::vector<dataset::DoaEstimate> estimates;
   const bool want_weights = !args.weights.empty();
   dataset::DoaWeightTableBuilder weights(localizer->Grid().azimuth_rad);
   long long frames = 0, detections = 0;
   const auto on_frame = [&](const DoaFrame& frame) {
     const double t_s = rec.t_first_sample_s + frame.t_s;
-    const std::string t = Fmt("%.6f", t_s);
-    for (const auto& peak : frame.peaks) {
-      doa_text += t + " " + Fmt("%.1f", peak.azimuth_rad * 180.0 / std::numbers::pi) + " " +
-                  Fmt("%.4f", peak.weight) + "\n";
-    }
+    AppendDoaEstimates(frame, t_s, estimates);
     if (want_weights) weights.Add(t_s, frame.weights);
     ++frames;
     detections += static_cast<long long>(frame.peaks.size());
@@ -146,7 +142,7 @@ void RunDoa(const DoaArgs& args) {
     localizer->Push(rec.audio.samples.middleCols(j, std::min(block, rec.audio.NumFrames() - j)),
                     on_frame);
   }
-  dataset::WriteTextFile(args.output, doa_text);
+  dataset::WriteDoaEstimates(args.output, estimates);
   if (want_weights) dataset::WriteDoaWeightTable(args.weights, weights.Build());
   std::cout << ToString(options.method) << ": " << frames << " frames, " << detections
             << " detections over " << Fmt("%.2f", rec.audio.Duration_s()) << " s -> " << args.output

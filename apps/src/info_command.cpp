@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
 #include "doaslam/dataset/sequence.hpp"
 
@@ -20,20 +21,6 @@ struct InfoArgs {
   std::string calibration;
   double max_diff_s = 0.02;
 };
-
-double MedianInterval_s(const std::vector<dataset::StampedPath>& list) {
-  if (list.size() < 2) return 0.0;
-  std::vector<double> dt;
-  for (std::size_t i = 1; i < list.size(); ++i) dt.push_back(list[i].t_s - list[i - 1].t_s);
-  std::nth_element(dt.begin(), dt.begin() + static_cast<long>(dt.size() / 2), dt.end());
-  return dt[dt.size() / 2];
-}
-
-std::string Fmt(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), format, value);
-  return buffer;
-}
 
 void PrintSummary(const dataset::Sequence& seq, double max_diff_s) {
   std::ostream& out = std::cout;
@@ -58,7 +45,9 @@ void PrintSummary(const dataset::Sequence& seq, double max_diff_s) {
       << " fy " << Fmt("%.3f", cam.fy) << " cx " << Fmt("%.3f", cam.cx) << " cy "
       << Fmt("%.3f", cam.cy) << (cam.HasDistortion() ? ", with distortion" : ", no distortion")
       << ", depth scale " << Fmt("%g", seq.GetCalibration().depth_scale) << "\n";
-  const double dt = MedianInterval_s(rgb);
+  std::vector<double> rgb_t_s;
+  for (const auto& e : rgb) rgb_t_s.push_back(e.t_s);
+  const double dt = MedianInterval_s(rgb_t_s);
   out << "rgb frames    " << rgb.size();
   if (rgb.size() >= 2) {
     out << " over " << Fmt("%.3f", rgb.back().t_s - rgb.front().t_s) << " s at "

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -38,7 +39,7 @@ namespace fs = std::filesystem;
 
 struct LeaderboardArgs {
   std::vector<std::string> inputs;
-  std::string methods = "vo,vo+doa,doaslam,doaslam+depth,vo+oracle,vo+doa:srp-phat,vo+doa:music";
+  std::string methods;  // empty: DefaultMethods()
   std::string output;
   int jobs = 1;
 };
@@ -146,7 +147,8 @@ CachedRun RunOrLoad(const Task& task, const std::function<void(std::size_t, std:
       if (out.zones) {
         info["zones"] = {out.zones->predicted_px, out.zones->truth_px, out.zones->intersection_px, out.zones->union_px};
       }
-    } catch (const doaslam::Error& e) {
+    } catch (const InputError& e) {
+      // a sequence the method cannot run on is a result; an I/O failure is not, and is not cached
       info = {{"failure", e.what()}};
     }
     dataset::WriteTextFile(task.run_dir / "info.json", info.dump(2));
@@ -205,26 +207,55 @@ eval::MethodResult Score(const Task& task, const CachedRun& run, const dataset::
   return r;
 }
 
-void RunLeaderboard(const LeaderboardArgs& args) {
+// The methods of --methods (DefaultMethods() when not given), each once: `vo+doa:dprtf` is
+// `vo+doa` and would share its run folder.
+std::vector<MethodSpec> ParseMethodList(const std::string& list) {
+  if (list.empty()) return DefaultMethods();
   std::vector<MethodSpec> methods;
-  std::vector<std::string> method_names;
-  std::string list = args.methods;
   for (std::size_t start = 0; start <= list.size();) {
     const auto comma = std::min(list.find(',', start), list.size());
     const std::string name = list.substr(start, comma - start);
     if (!name.empty()) {
+      MethodSpec method;
       try {
-        methods.push_back(ParseMethod(name));
+        method = ParseMethod(name);
       } catch (const InputError& e) {
         throw InputError(std::string("--methods: ") + e.what());
       }
-      method_names.push_back(methods.back().Name());
+      const bool seen = std::any_of(methods.begin(), methods.end(),
+                                    [&](const MethodSpec& m) { return m.Name() == method.Name(); });
+      if (seen) throw InputError("--methods: '" + name + "' is listed twice (as " + method.Name() + ")");
+      methods.push_back(method);
     }
     start = comma + 1;
   }
   if (methods.empty()) throw InputError("--methods is empty");
+  return methods;
+}
+
+// Run folders are named after the sequence folders: two inputs of the same name would share them.
+void RequireDistinctNames(const std::vector<fs::path>& sequences) {
+  std::map<std::string, fs::path> by_name;
+  for (const auto& seq : sequences) {
+    const std::string name = fs::absolute(seq).lexically_normal().filename().string();
+    const auto [it, inserted] = by_name.emplace(name, seq);
+    if (!inserted) {
+      throw InputError("sequences '" + it->second.string() + "' and '" + seq.string() + "' are both named '" +
+                       name + "': the report needs distinct folder names");
+    }
+  }
+}
+
+void RunLeaderboard(const LeaderboardArgs& args) {
+  const std::vector<MethodSpec> methods = ParseMethodList(args.methods);
+  std::vector<std::string> method_names;
+  for (const auto& m : methods) method_names.push_back(m.Name());
   const auto sequences = ExpandInputs(args.inputs);
+  RequireDistinctNames(sequences);
   const fs::path out_dir(args.output);
+  if (fs::exists(out_dir) && !fs::is_directory(out_dir)) {
+    throw InputError("-o " + out_dir.string() + ": exists and is not a folder");
+  }
   fs::create_directories(out_dir / "runs");
 
   std::vector<Task> tasks;
@@ -307,9 +338,11 @@ void RegisterLeaderboardCommand(CLI::App& app) {
   auto args = std::make_shared<LeaderboardArgs>();
   auto* cmd = app.add_subcommand("leaderboard", "Run methods on sequences and write tables and an HTML report");
   cmd->add_option("SEQ", args->inputs, "Sequence folders, or folders of sequences")->required();
-  cmd->add_option("--methods", args->methods, "Comma-separated methods (see doaslam run --help)");
+  std::string defaults;
+  for (const auto& m : DefaultMethods()) defaults += (defaults.empty() ? "" : ",") + m.Name();
+  cmd->add_option("--methods", args->methods, "Comma-separated methods (see doaslam run --help); default " + defaults);
   cmd->add_option("-o,--output", args->output, "Report folder (runs are cached inside it)")->required();
-  cmd->add_option("--jobs", args->jobs, "Runs in parallel (each uses two threads)")->check(CLI::Range(1, 64));
+  cmd->add_option("--jobs", args->jobs, "Runs in parallel (each uses three threads: audio, vision and image decoding)")->check(CLI::Range(1, 64));
   cmd->callback([args] { RunLeaderboard(*args); });
 }
 

@@ -2,6 +2,8 @@
 // Copyright (c) doaslam authors
 #include "method_runner.hpp"
 
+#include "cli_util.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -20,21 +22,13 @@ namespace doaslam::apps {
 
 namespace {
 
-double MedianInterval_s(const std::vector<dataset::RgbdFrame>& frames) {
-  std::vector<double> dt;
-  for (std::size_t i = 1; i < frames.size(); ++i) dt.push_back(frames[i].rgb_t_s - frames[i - 1].rgb_t_s);
-  if (dt.empty()) return 1.0 / 30.0;
-  std::nth_element(dt.begin(), dt.begin() + static_cast<long>(dt.size() / 2), dt.end());
-  return dt[dt.size() / 2];
-}
-
 // depth in metres must look like a room: a wrong depth scale shows in the median
 void CheckInputs(const dataset::Sequence& seq) {
   if (seq.Frames().empty()) {
     throw InputError("sequence '" + seq.Dir().string() +
                      "' has no associated rgb/depth pairs (is depth.txt empty or missing?)");
   }
-  // image sizes against the calibration are checked by Sequence::Open
+  // the images' sizes against the calibration: Sequence::Open checks the first, its loaders each one
   const cv::Mat depth = seq.LoadDepth_m(0);
   std::vector<float> valid;
   for (int v = 0; v < depth.rows; v += 4) {
@@ -161,9 +155,18 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
     }
     audio = seq.LoadAudio(request.pipeline.doa.stft.sample_rate_hz);
   }
-  if (!request.masks_dir.empty()) std::filesystem::create_directories(request.masks_dir);
+  if (!request.masks_dir.empty()) {
+    const std::filesystem::path masks_dir(request.masks_dir);
+    if (std::filesystem::exists(masks_dir) && !std::filesystem::is_directory(masks_dir)) {
+      throw InputError("--masks " + masks_dir.string() + ": exists and is not a folder");
+    }
+    std::filesystem::create_directories(masks_dir);
+  }
 
-  const double interval_s = MedianInterval_s(frames);
+  std::vector<double> rgb_t_s;
+  for (const auto& f : frames) rgb_t_s.push_back(f.rgb_t_s);
+  const double median_s = MedianInterval_s(rgb_t_s);
+  const double interval_s = median_s > 0.0 ? median_s : 1.0 / 30.0;  // one image: the TUM rate
   const SoundingObjects sounding(seq, interval_s);  // for scoring the zones against the instance masks
   const bool score_zones = method.UsesDoa() && !seq.MaskList().empty() && sounding.Any();
   const bool has_masks = !seq.MaskList().empty();
@@ -244,7 +247,7 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
         if (progress) progress(i + 1, frames.size());
       };
   const auto on_doa = [&](const DoaFrame& f) {
-        for (const auto& p : f.peaks) out.doa.push_back({f.t_s, p.azimuth_rad * 180.0 / 3.14159265358979323846, p.weight});
+        AppendDoaEstimates(f, f.t_s, out.doa);
         if (weights) weights->Add(f.t_s, f.weights);
       };
   const double audio_start_s = seq.AudioStart() ? seq.AudioStart()->t_first_sample_s : 0.0;
@@ -294,11 +297,15 @@ std::string FrameStatsCsv(const RunOutput& output) {
   return csv;
 }
 
+void AppendDoaEstimates(const DoaFrame& frame, double t_s, std::vector<dataset::DoaEstimate>& out) {
+  for (const auto& p : frame.peaks) out.push_back({t_s, p.azimuth_rad * 180.0 / std::numbers::pi, p.weight});
+}
+
 std::vector<DoaFrame> DoaFramesFromEstimates(const std::vector<dataset::DoaEstimate>& estimates) {
   std::vector<DoaFrame> frames;
   for (const auto& e : estimates) {
     if (frames.empty() || frames.back().t_s != e.t_s) frames.push_back({.t_s = e.t_s});
-    frames.back().peaks.push_back({e.azimuth_deg * 3.14159265358979323846 / 180.0, e.weight});
+    frames.back().peaks.push_back({e.azimuth_deg * std::numbers::pi / 180.0, e.weight});
   }
   return frames;
 }

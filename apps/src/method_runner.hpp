@@ -88,6 +88,10 @@ StateCounts CountStates(const std::vector<vo::FrameResult>& frames);
 /// (empty cells where the sequence has no mask or the method no zones).
 std::string FrameStatsCsv(const RunOutput& output);
 
+/// The peaks of a DOA frame as doa.txt lines stamped `t_s`, appended to `out` (azimuths in
+/// degrees; a peak's (-pi, pi] maps into (-180, 180]).
+void AppendDoaEstimates(const DoaFrame& frame, double t_s, std::vector<dataset::DoaEstimate>& out);
+
 /// doa.txt lines grouped into DOA frames (peaks only), for RunRequest::doa.
 std::vector<DoaFrame> DoaFramesFromEstimates(const std::vector<dataset::DoaEstimate>& estimates);
 

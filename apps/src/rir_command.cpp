@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
 #include "doaslam/dataset/audio_io.hpp"
 #include "doaslam/error.hpp"
@@ -18,6 +19,9 @@
 namespace doaslam::apps {
 
 namespace {
+
+// 2^27 samples per microphone: 2.3 h at 16 kHz, 0.5 GiB of floats
+constexpr double kMaxRirSamples = 134217728.0;
 
 struct RirArgs {
   std::string room;
@@ -78,10 +82,6 @@ Eigen::Matrix3Xd ParseMics(const std::string& text) {
   return mics;
 }
 
-int DefaultThreads() {
-  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-}
-
 void RunRir(const RirArgs& args) {
   sim::ShoeboxRoom room{.size_m = ParsePoint(args.room, "--room"), .c_mps = args.c_mps};
   sim::RirOptions options{.fs_hz = args.fs_hz,
@@ -94,7 +94,13 @@ void RunRir(const RirArgs& args) {
     room.beta = sim::SabineBetaFromT60(room.size_m, *args.t60_s, room.c_mps);
     // rir_generator: with a T60 the default length is T60 · fs
     if (options.num_samples == 0 && std::isfinite(args.fs_hz) && args.fs_hz > 0.0) {
-      options.num_samples = static_cast<int>(*args.t60_s * args.fs_hz);
+      const double samples = *args.t60_s * args.fs_hz;
+      if (!(samples <= kMaxRirSamples)) {
+        throw InputError("--t60 " + Fmt("%g", *args.t60_s) + " s at --fs " + Fmt("%g", args.fs_hz) +
+                         " Hz is a response of " + Fmt("%g", samples) + " samples; at most " +
+                         Fmt("%g", kMaxRirSamples) + " (give --samples to cut it)");
+      }
+      options.num_samples = static_cast<int>(samples);
     }
   } else {
     const auto beta = ParseNumbers(args.beta, 6, "--beta");

@@ -33,6 +33,7 @@ struct RunArgs {
   std::string masks;
   std::string doa;
   std::optional<double> source_radius_m;
+  std::string association = ToString(PipelineOptions{}.association);
   bool realtime = false;
 };
 
@@ -86,6 +87,11 @@ void Run(const RunArgs& args) {
   for (const auto& w : seq.Warnings()) std::cerr << w << "\n";
   RunRequest request{.method = method, .masks_dir = args.masks, .source_radius_m = args.source_radius_m};
   request.pipeline.realtime = args.realtime;
+  try {
+    request.pipeline.association = ParseDoaAssociation(args.association);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--association: ") + e.what());
+  }
   if (!args.doa.empty() && !method.UsesDoa()) {
     throw InputError("--doa " + args.doa + ": method '" + method.Name() + "' uses no DOA (zone methods do: vo+doa, doaslam, doaslam+depth)");
   }
@@ -129,6 +135,9 @@ void RegisterRunCommand(CLI::App& app) {
   cmd->add_option("--source-radius", args->source_radius_m,
                   "Half-width (m) of the sounding robots for doaslam's range-aware zones (default: "
                   "from objects.yaml, half the widest sounding footprint's diagonal, else 0.35)");
+  cmd->add_option("--association", args->association,
+                  "DOA frames of an image: 'union' of those in its interval, or the 'nearest' one")
+      ->capture_default_str();
   cmd->add_flag("--realtime", args->realtime, "Replay at sensor rate and report dropped images");
   cmd->callback([args] { Run(*args); });
 }

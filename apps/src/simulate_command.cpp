@@ -9,6 +9,7 @@
 #include <string>
 #include <thread>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
 #include "doaslam/dataset/scenario.hpp"
 #include "doaslam/error.hpp"
@@ -78,18 +79,11 @@ void RunSimulate(const SimulateArgs& args) {
   }
   sim::GenerateOptions options{
       .audio = !args.no_audio,
-      .num_threads = args.threads > 0
-                         ? args.threads
-                         : std::max(1, static_cast<int>(std::thread::hardware_concurrency())),
+      .num_threads = args.threads > 0 ? args.threads : DefaultThreads(),
       .overwrite = args.force,
       .scenario_label = args.scenario,
       .scenario_note = note.empty() ? "" : "doaslam simulate overrides:" + note};
-  {
-    // the bar ends its line when it goes out of scope, before the summary
-    ProgressBar bar("simulate " + s.name, static_cast<std::size_t>(sim::NumFrames(s)));
-    options.progress = [&bar](int done, int) { bar.Update(static_cast<std::size_t>(done)); };
-    sim::GenerateSequence(s, args.output, options);
-  }
+  GenerateWithProgress(s, args.output, options);
   std::cout << "wrote " << args.output << " (" << sim::NumFrames(s) << " frames"
             << (args.no_audio ? "" : ", audio") << ")\n";
 }

@@ -152,19 +152,28 @@ Sequence Sequence::Open(const fs::path& dir, const SequenceOptions& options) {
 
 cv::Mat Sequence::LoadRgb(std::size_t frame) const {
   DOASLAM_ASSERT(frame < frames_.size(), "frame index out of range");
-  return ReadRgb(dir_ / frames_[frame].rgb_path);
+  const fs::path file = dir_ / frames_[frame].rgb_path;
+  cv::Mat image = ReadRgb(file);
+  RequireSize(image, calibration_.camera, file, calibration_source_);
+  return image;
 }
 
 cv::Mat Sequence::LoadDepth_m(std::size_t frame) const {
   DOASLAM_ASSERT(frame < frames_.size(), "frame index out of range");
-  return DepthToMetres(ReadUint16(dir_ / frames_[frame].depth_path), calibration_.depth_scale);
+  const fs::path file = dir_ / frames_[frame].depth_path;
+  const cv::Mat depth = ReadUint16(file);
+  RequireSize(depth, calibration_.camera, file, calibration_source_);
+  return DepthToMetres(depth, calibration_.depth_scale);
 }
 
 cv::Mat Sequence::LoadMaskNear(double t_s) const {
   const auto it = std::lower_bound(masks_.begin(), masks_.end(), t_s - 1e-3,
                                    [](const StampedPath& e, double t) { return e.t_s < t; });
   if (it == masks_.end() || std::abs(it->t_s - t_s) >= 1e-3) return {};
-  return ReadUint16(dir_ / it->path);
+  const fs::path file = dir_ / it->path;
+  cv::Mat ids = ReadUint16(file);
+  RequireSize(ids, calibration_.camera, file, calibration_source_);
+  return ids;
 }
 
 AudioSignal Sequence::LoadAudio(std::optional<double> sample_rate_hz) const {

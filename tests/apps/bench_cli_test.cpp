@@ -15,6 +15,7 @@
 #include "support/cli_run.hpp"
 #include "support/synthetic_sequence.hpp"
 #include "support/temp_dir.hpp"
+#include "support/tum_slice.hpp"
 
 namespace doaslam {
 namespace {
@@ -22,9 +23,8 @@ namespace {
 using nlohmann::json;
 using testing::CliRun;
 using testing::Contains;
+using testing::kTumSlice;
 constexpr auto Doaslam = testing::RunDoaslam;
-
-const std::filesystem::path kSlice = "../shared/data/tum_fr1_xyz_120";
 
 json ReadJson(const std::filesystem::path& file) {
   std::ifstream in(file);
@@ -117,7 +117,7 @@ TEST(BenchCli, JsonFlagPrintsTheReportInsteadOfTheTable) {
 TEST(BenchCli, SequenceWithoutAudioMeasuresVoAndSaysWhatWasSkipped) {
   testing::TempDir tmp;
   const auto out = tmp.Path() / "bench.json";
-  const CliRun run = Doaslam("bench --seq " + kSlice.string() + " -o " + out.string());
+  const CliRun run = Doaslam("bench --seq " + kTumSlice.string() + " -o " + out.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_TRUE(Contains(run.output, "has no audio (audio.wav); measuring VO only")) << run.output;
   const json r = ReadJson(out);
@@ -132,7 +132,7 @@ TEST(BenchCli, SequenceWithoutAudioMeasuresVoAndSaysWhatWasSkipped) {
 
 TEST(BenchCli, NeitherOrBothSourcesIsBadUsage) {
   const std::vector<std::string> cases = {"bench",
-                                          "bench --seq " + kSlice.string() + " --scenario mo1"};
+                                          "bench --seq " + kTumSlice.string() + " --scenario mo1"};
   for (const std::string& args : cases) {
     const CliRun run = Doaslam(args);
     EXPECT_EQ(run.exit_code, 2) << args;
@@ -154,7 +154,7 @@ TEST(BenchCli, UnknownScenarioListsTheBuiltIns) {
 }
 
 TEST(BenchCli, DurationOnlyShortensAScenario) {
-  const CliRun with_seq = Doaslam("bench --seq " + kSlice.string() + " --duration 2");
+  const CliRun with_seq = Doaslam("bench --seq " + kTumSlice.string() + " --duration 2");
   EXPECT_EQ(with_seq.exit_code, 2);
   EXPECT_TRUE(Contains(with_seq.output, "--duration shortens a simulated --scenario"))
       << with_seq.output;

@@ -8,11 +8,13 @@
 #include "support/cli_run.hpp"
 #include "support/synthetic_sequence.hpp"
 #include "support/temp_dir.hpp"
+#include "support/tum_slice.hpp"
 
 namespace {
 
 using doaslam::testing::CliRun;
 using doaslam::testing::Contains;
+using doaslam::testing::kTumSlice;
 constexpr auto Doaslam = doaslam::testing::RunDoaslam;
 
 TEST(Cli, VersionAndHelpOnEveryLevel) {
@@ -31,11 +33,11 @@ TEST(Cli, BadUsageExitsWith2) {
   EXPECT_EQ(Doaslam("").exit_code, 2);
   EXPECT_EQ(Doaslam("no-such-command").exit_code, 2);
   EXPECT_EQ(Doaslam("info").exit_code, 2);
-  EXPECT_EQ(Doaslam("info ../shared/data/tum_fr1_xyz_120 --max-diff -1").exit_code, 2);
+  EXPECT_EQ(Doaslam("info " + kTumSlice.string() + " --max-diff -1").exit_code, 2);
 }
 
 TEST(Cli, InfoSummarisesTheTumSlice) {
-  const CliRun run = Doaslam("info ../shared/data/tum_fr1_xyz_120");
+  const CliRun run = Doaslam("info " + kTumSlice.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_TRUE(Contains(run.output, "TUM freiburg1 intrinsics")) << run.output;
   EXPECT_TRUE(Contains(run.output, "rgb frames    120 over 3.968 s")) << run.output;
@@ -72,7 +74,7 @@ TEST(Cli, InfoOnBadInputExitsWith2AndNamesTheProblem) {
 }
 
 TEST(Cli, EvalAteAndRpeOnTheTumGroundTruth) {
-  const std::string gt = "../shared/data/tum_fr1_xyz_120/groundtruth.txt";
+  const std::string gt = (kTumSlice / "groundtruth.txt").string();
   const CliRun ate = Doaslam("eval ate " + gt + " " + gt);
   ASSERT_EQ(ate.exit_code, 0) << ate.output;
   EXPECT_TRUE(Contains(ate.output, "ate.rmse 0.000000 m")) << ate.output;

@@ -46,9 +46,14 @@ std::filesystem::path WriteTalker(const doaslam::testing::TempDir& tmp, const st
   return file;
 }
 
-// Fraction of doa.txt lines within 5 deg of 60 deg; every line has three numbers.
+// Fraction of doa.txt detections within 5 deg of 60 deg; the file starts with its header and
+// every other line has three numbers.
 double FractionNear60(const std::filesystem::path& file, std::size_t* count) {
-  const auto lines = Lines(file);
+  auto lines = Lines(file);
+  EXPECT_FALSE(lines.empty());
+  if (lines.empty()) return 0.0;
+  EXPECT_EQ(lines.front(), "# timestamp_s azimuth_deg weight");
+  lines.erase(lines.begin());
   *count = lines.size();
   int near = 0;
   for (const auto& line : lines) {
@@ -144,6 +149,7 @@ TEST(DoaCli, BaselineMethodsAndBand) {
     ASSERT_EQ(run.exit_code, 0) << run.output;
     std::size_t count = 0;
     EXPECT_GE(FractionNear60(out, &count), 0.6) << method;
+    EXPECT_GT(count, 150u) << method;  // one peak per frame once the talker speaks (2.5 of 3 s)
   }
 }
 

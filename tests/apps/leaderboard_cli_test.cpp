@@ -9,11 +9,13 @@
 
 #include "support/cli_run.hpp"
 #include "support/temp_dir.hpp"
+#include "support/tum_slice.hpp"
 
 namespace {
 
 using doaslam::testing::CliRun;
 using doaslam::testing::Contains;
+using doaslam::testing::kTumSlice;
 constexpr auto Doaslam = doaslam::testing::RunDoaslam;
 
 std::string Read(const std::filesystem::path& file) {
@@ -71,7 +73,7 @@ TEST(LeaderboardCli, SimulatedSequenceAllTablesReportAndCache) {
 TEST(LeaderboardCli, BadInputExitsWith2) {
   doaslam::testing::TempDir tmp;
   EXPECT_EQ(Doaslam("leaderboard " + tmp.Path().string() + " -o " + (tmp.Path() / "r").string()).exit_code, 2);
-  const CliRun bad = Doaslam("leaderboard ../shared/data/tum_fr1_xyz_120 --methods vo,orbslam -o " +
+  const CliRun bad = Doaslam("leaderboard " + kTumSlice.string() + " --methods vo,orbslam -o " +
                              (tmp.Path() / "r").string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.output.find("unknown method 'orbslam'"), std::string::npos) << bad.output;

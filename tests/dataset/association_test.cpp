@@ -3,37 +3,19 @@
 #include "doaslam/dataset/association.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
 
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
+#include "support/reference_association.hpp"
 
 namespace doaslam::dataset {
 namespace {
 
-// associate.py, transcribed literally: every pair within the window, sorted by difference, greedy.
-std::vector<IndexPair> ReferenceAssociate(const std::vector<double>& a, const std::vector<double>& b,
-                                          double max_diff, double offset) {
-  std::vector<std::tuple<double, std::size_t, std::size_t>> all;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    for (std::size_t j = 0; j < b.size(); ++j) {
-      const double d = std::abs(a[i] - (b[j] + offset));
-      if (d < max_diff) all.emplace_back(d, i, j);
-    }
-  }
-  std::sort(all.begin(), all.end());
-  std::vector<IndexPair> out;
-  std::vector<bool> ua(a.size()), ub(b.size());
-  for (auto [d, i, j] : all) {
-    if (ua[i] || ub[j]) continue;
-    ua[i] = ub[j] = true;
-    out.push_back({i, j});
-  }
-  std::sort(out.begin(), out.end(), [](auto x, auto y) { return x.first < y.first; });
-  return out;
-}
+using doaslam::testing::ExpectErrorContaining;
+using doaslam::testing::ReferenceAssociate;
 
 TEST(AssociateTimestamps, GreedyByDifferenceOneToOne) {
   // both colour stamps are within the window of depth 1.008; the closer one (1.012) takes it and
@@ -73,7 +55,10 @@ TEST(AssociateTimestamps, MatchesLiteralReferenceOnRandomStreams) {
 }
 
 TEST(AssociateTimestamps, RejectsNonPositiveWindow) {
-  EXPECT_THROW(AssociateTimestamps({1.0}, {1.0}, {.max_difference_s = 0.0}), ConfigError);
+  ExpectErrorContaining<ConfigError>(
+      [] { AssociateTimestamps({1.0}, {1.0}, {.max_difference_s = 0.0}); },
+      {"AssociationOptions::max_difference_s = 0",
+       "violated: std::isfinite(max_difference_s) && max_difference_s > 0"});
 }
 
 }  // namespace

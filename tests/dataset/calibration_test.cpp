@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 #include "support/temp_dir.hpp"
 
 namespace doaslam::dataset {
@@ -66,15 +67,7 @@ class BadCalibrationTest : public ::testing::TestWithParam<BadCalibration> {};
 TEST_P(BadCalibrationTest, MessageNamesFileLineAndKey) {
   TempDir dir;
   const auto file = dir.Write("calibration.yaml", GetParam().yaml);
-  try {
-    ReadCalibration(file);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    for (const auto& part : GetParam().parts) {
-      EXPECT_NE(std::string(e.what()).find(part), std::string::npos)
-          << "message: " << e.what() << "\nmissing: " << part;
-    }
-  }
+  ExpectErrorContaining<InputError>([&] { ReadCalibration(file); }, GetParam().parts);
 }
 
 constexpr const char* kCameraHead = "camera:\n  width: 640\n  height: 480\n";

@@ -11,6 +11,7 @@
 #include "doaslam/dataset/calibration.hpp"
 #include "doaslam/dataset/sequence.hpp"
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 #include "support/synthetic_sequence.hpp"
 #include "support/temp_dir.hpp"
 

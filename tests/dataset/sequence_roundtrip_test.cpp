@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) doaslam authors
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "doaslam/dataset/image_io.hpp"
 #include "doaslam/dataset/sequence.hpp"
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 #include "support/synthetic_sequence.hpp"
 #include "support/temp_dir.hpp"
 
@@ -89,7 +92,9 @@ TEST(SequenceWriter, InterruptedWriteLeavesNoSequence) {
   {
     SequenceWriter writer(tmp.Path() / "seq", false);
     writer.AddRgb(s.frame_t_s[0], s.rgb[0]);
-    EXPECT_THROW(writer.AddRgb(s.frame_t_s[0], s.rgb[0]), InputError);  // not increasing
+    ExpectErrorContaining<InputError>([&] { writer.AddRgb(s.frame_t_s[0], s.rgb[0]); },
+                                      {"rgb image at t = " + std::to_string(s.frame_t_s[0]),
+                                       "timestamps must be finite and strictly increasing"});
   }
   EXPECT_FALSE(std::filesystem::exists(tmp.Path() / "seq"));
   EXPECT_TRUE(std::filesystem::is_empty(tmp.Path()));

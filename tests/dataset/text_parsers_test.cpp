@@ -15,6 +15,7 @@
 #include "doaslam/dataset/trajectory_io.hpp"
 #include "doaslam/dataset/tum_list.hpp"
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 #include "support/temp_dir.hpp"
 
 namespace doaslam::dataset {

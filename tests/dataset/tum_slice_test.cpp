@@ -1,23 +1,23 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) doaslam authors
 // The real TUM fr1/xyz slice loads unchanged as a sequence.
-#include <algorithm>
 #include <fstream>
-#include <map>
-#include <set>
-#include <tuple>
-#include <sstream>
+#include <string>
+#include <vector>
 
 #include <opencv2/imgcodecs.hpp>
 
 #include <gtest/gtest.h>
 
 #include "doaslam/dataset/sequence.hpp"
+#include "support/reference_association.hpp"
+#include "support/tum_slice.hpp"
 
 namespace doaslam::dataset {
 namespace {
 
-const std::filesystem::path kSlice = "../shared/data/tum_fr1_xyz_120";
+using doaslam::testing::kTumSlice;
+using doaslam::testing::ReferenceAssociate;
 
 // Timestamps of a TUM list, read here independently of the library's parser.
 std::vector<double> StampsOf(const std::filesystem::path& file) {
@@ -31,8 +31,8 @@ std::vector<double> StampsOf(const std::filesystem::path& file) {
 }
 
 TEST(TumSlice, LoadsWithTumAssociationAndFreiburg1Intrinsics) {
-  ASSERT_TRUE(std::filesystem::is_directory(kSlice)) << "run the tests from the repository root";
-  const Sequence seq = Sequence::Open(kSlice);
+  ASSERT_TRUE(std::filesystem::is_directory(kTumSlice)) << "run the tests from the repository root";
+  const Sequence seq = Sequence::Open(kTumSlice);
   EXPECT_FALSE(seq.Info().has_value());
   EXPECT_EQ(seq.GetCalibration().camera.fx, 517.3);
   EXPECT_EQ(seq.GetCalibration().depth_scale, 5000.0);
@@ -42,35 +42,20 @@ TEST(TumSlice, LoadsWithTumAssociationAndFreiburg1Intrinsics) {
   EXPECT_EQ(seq.GroundTruth()->size(), 497u);
   EXPECT_FALSE(seq.HasAudio());
 
-  // the benchmark's rule, brute force: greedy over all pairs below 0.02 s by increasing difference
-  const auto rgb = StampsOf(kSlice / "rgb.txt");
-  const auto depth = StampsOf(kSlice / "depth.txt");
-  std::vector<std::tuple<double, std::size_t, std::size_t>> all;
-  for (std::size_t i = 0; i < rgb.size(); ++i) {
-    for (std::size_t j = 0; j < depth.size(); ++j) {
-      if (std::abs(rgb[i] - depth[j]) < 0.02) all.emplace_back(std::abs(rgb[i] - depth[j]), i, j);
-    }
-  }
-  std::sort(all.begin(), all.end());
-  std::map<std::size_t, std::size_t> expected;
-  std::set<std::size_t> used;
-  for (auto [d, i, j] : all) {
-    if (expected.count(i) || used.count(j)) continue;
-    expected[i] = j;
-    used.insert(j);
-  }
+  // the benchmark's rule, brute force, on timestamps read independently of the library
+  const auto rgb = StampsOf(kTumSlice / "rgb.txt");
+  const auto depth = StampsOf(kTumSlice / "depth.txt");
+  const std::vector<IndexPair> expected = ReferenceAssociate(rgb, depth, 0.02, 0.0);
   ASSERT_EQ(seq.Frames().size(), expected.size());
-  std::size_t k = 0;
-  for (auto [i, j] : expected) {
-    EXPECT_EQ(seq.Frames()[k].rgb_t_s, rgb[i]);
-    EXPECT_EQ(seq.Frames()[k].depth_t_s, depth[j]);
-    ++k;
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    EXPECT_EQ(seq.Frames()[k].rgb_t_s, rgb[expected[k].first]) << "frame " << k;
+    EXPECT_EQ(seq.Frames()[k].depth_t_s, depth[expected[k].second]) << "frame " << k;
   }
 }
 
 TEST(TumSlice, DepthInMetresIsValueOver5000) {
-  const Sequence seq = Sequence::Open(kSlice);
-  const cv::Mat raw = cv::imread((kSlice / seq.Frames()[10].depth_path).string(), cv::IMREAD_UNCHANGED);
+  const Sequence seq = Sequence::Open(kTumSlice);
+  const cv::Mat raw = cv::imread((kTumSlice / seq.Frames()[10].depth_path).string(), cv::IMREAD_UNCHANGED);
   const cv::Mat depth_m = seq.LoadDepth_m(10);
   ASSERT_EQ(raw.type(), CV_16UC1);
   ASSERT_EQ(depth_m.type(), CV_32FC1);

@@ -10,12 +10,14 @@
 #include <gtest/gtest.h>
 
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 #include "doaslam/eval/assignment.hpp"
 
 namespace doaslam::eval {
 namespace {
 
 using dataset::DoaEstimate;
+using doaslam::testing::ExpectErrorContaining;
 using dataset::DoaLabel;
 
 DoaLabel Truth(double t_s, int id, double az_deg) { return {t_s, id, az_deg, 0.0, 2.0}; }
@@ -115,14 +117,15 @@ TEST(DoaMetrics, GateIsInclusiveAndFramesPairByTime) {
 }
 
 TEST(DoaMetrics, BadInput) {
-  EXPECT_THROW(ComputeDoaMetrics({}, {{1.0, 0.0, 1.0}}), InputError);
-  try {
-    ComputeDoaMetrics({Truth(1.0, 1, 0.0)}, {{50.0, 0.0, 1.0}});
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("do not overlap in time"), std::string::npos);
-  }
-  EXPECT_THROW(ComputeDoaMetrics({Truth(1.0, 1, 0.0)}, {}, {.gate_deg = 0.0}), ConfigError);
+  ExpectErrorContaining<InputError>([] { ComputeDoaMetrics({}, {{1.0, 0.0, 1.0}}); },
+                                    {"DOA ground truth has no active source in any frame"});
+  ExpectErrorContaining<InputError>(
+      [] { ComputeDoaMetrics({Truth(1.0, 1, 0.0)}, {{50.0, 0.0, 1.0}}); },
+      {"DOA estimates and ground truth do not overlap in time",
+       "(estimates 50.000000–50.000000 s, ground truth 1.000000–1.000000 s)"});
+  ExpectErrorContaining<ConfigError>(
+      [] { ComputeDoaMetrics({Truth(1.0, 1, 0.0)}, {}, {.gate_deg = 0.0}); },
+      {"DoaMetricsOptions::gate_deg = 0", "violated: gate_deg > 0 && gate_deg <= 180"});
 }
 
 }  // namespace

@@ -7,9 +7,12 @@
 #include <gtest/gtest.h>
 
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam::eval {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 TEST(MaskScores, CountsAgainstChosenObjects) {
   cv::Mat ids(10, 20, CV_16UC1, cv::Scalar(0));
@@ -44,7 +47,8 @@ TEST(MaskScores, CountsAgainstChosenObjects) {
   empty.Add(cv::Mat(10, 20, CV_8UC1, cv::Scalar(0)), ids, {7});
   EXPECT_FALSE(empty.HasPrecision());
   EXPECT_FALSE(empty.HasRecall());
-  EXPECT_THROW(empty.Add(cv::Mat(5, 5, CV_8UC1), ids, {1}), InputError);
+  ExpectErrorContaining<InputError>([&] { empty.Add(cv::Mat(5, 5, CV_8UC1), ids, {1}); },
+                                    {"predicted mask is 5x5 but the instance mask is 20x10"});
 }
 
 TEST(CountOnMovingObjects, IgnoresPointsOutsideTheImage) {
@@ -81,7 +85,9 @@ TEST(WithoutObjects, ClearsTheGivenInstances) {
   EXPECT_EQ(cv::countNonZero(moving == 3), 8);
   EXPECT_EQ(cv::countNonZero(moving), 8);
   EXPECT_EQ(cv::countNonZero(ids == 300), 8) << "the input is left as it was";
-  EXPECT_THROW(WithoutObjects(cv::Mat(4, 6, CV_8UC1, cv::Scalar(0)), {1}), InputError);
+  ExpectErrorContaining<InputError>(
+      [] { WithoutObjects(cv::Mat(4, 6, CV_8UC1, cv::Scalar(0)), {1}); },
+      {"instance mask must be 16-bit"});
 }
 
 }  // namespace

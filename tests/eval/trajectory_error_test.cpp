@@ -10,9 +10,12 @@
 #include <gtest/gtest.h>
 
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam::eval {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 Trajectory Wiggly(int n, double dt_s) {
   Trajectory t;
@@ -107,13 +110,8 @@ TEST(Ate, TooFewPairsAndDegenerateTrajectories) {
   const Trajectory gt = Wiggly(10, 0.03);
   Trajectory late = gt;
   for (auto& p : late) p.t_s += 5.0;
-  try {
-    ComputeAte(gt, late);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("only 0 pose pair(s) match"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("--offset"), std::string::npos);
-  }
+  ExpectErrorContaining<InputError>([&] { ComputeAte(gt, late); },
+                                    {"only 0 pose pair(s) match", "at least 3 are needed", "--offset"});
   EXPECT_LT(ComputeAte(gt, late, {.association = {.max_difference_s = 0.02, .offset_s = -5.0}})
                 .translation_m.rmse, 1e-9);
 
@@ -136,7 +134,8 @@ TEST(Statistics, HandComputedValues) {
   EXPECT_DOUBLE_EQ(s.std, std::sqrt(1.25));
   EXPECT_EQ(s.min, 1.0);
   EXPECT_EQ(s.max, 4.0);
-  EXPECT_THROW(ComputeStatistics({}), InputError);
+  ExpectErrorContaining<InputError>([] { ComputeStatistics({}); },
+                                    {"no errors to summarise (no matched pairs)"});
 }
 
 // A yaw-rate error of 2 deg/s on a camera that only turns gives 2 deg of rotational RPE for every

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <complex>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -19,11 +18,15 @@
 #include "doaslam/sim/trajectory_sampling.hpp"
 #include "sim/gcc_phat.hpp"
 #include "sim/test_signals.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam::sim {
 namespace {
 
+using doaslam::testing::ExpectErrorContaining;
 using testing::Convolve;
+using testing::GoldenSectionMax;
+using testing::HannDtftMagnitude;
 using testing::WhiteNoise;
 
 // Rotation about the vertical axis.
@@ -62,40 +65,18 @@ Eigen::VectorXf Tone(double f_hz, double fs_hz, Eigen::Index n) {
   return x;
 }
 
-// |Σ w[n]·y[n]·e^{−iωn}| over y[begin, end) with a Hann window w.
-double WindowedDtft(const Eigen::RowVectorXf& y, Eigen::Index begin, Eigen::Index end, double f_hz,
-                    double fs_hz) {
-  std::complex<double> acc = 0.0;
-  const auto len = static_cast<double>(end - begin);
-  for (Eigen::Index n = begin; n < end; ++n) {
-    const double w =
-        0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * static_cast<double>(n - begin) / len);
-    acc += w * static_cast<double>(y(n)) *
-           std::polar(1.0, -2.0 * std::numbers::pi * f_hz * static_cast<double>(n) / fs_hz);
-  }
-  return std::abs(acc);
-}
-
-// Frequency of the strongest component in [lo, hi] by golden-section search of the windowed DTFT.
+// Frequency of the strongest component in [lo, hi] of y[begin, end), Hann-windowed: a 0.5 Hz grid
+// finds the peak's lobe, golden-section search refines within it.
 double PeakFrequency(const Eigen::RowVectorXf& y, Eigen::Index begin, Eigen::Index end,
                      double fs_hz, double lo, double hi) {
-  // coarse grid first, then refine around the best grid point
+  const Eigen::VectorXf part = y.segment(begin, end - begin).transpose();
+  const auto magnitude = [&](double f) { return HannDtftMagnitude(part, f, fs_hz); };
   double best = lo, best_v = -1.0;
   for (double f = lo; f <= hi; f += 0.5) {
-    const double v = WindowedDtft(y, begin, end, f, fs_hz);
+    const double v = magnitude(f);
     if (v > best_v) best_v = v, best = f;
   }
-  double a = best - 0.5, b = best + 0.5;
-  const double g = (std::sqrt(5.0) - 1.0) / 2.0;
-  for (int it = 0; it < 40; ++it) {
-    const double c = b - g * (b - a), d = a + g * (b - a);
-    if (WindowedDtft(y, begin, end, c, fs_hz) > WindowedDtft(y, begin, end, d, fs_hz)) {
-      b = d;
-    } else {
-      a = c;
-    }
-  }
-  return 0.5 * (a + b);
+  return GoldenSectionMax(magnitude, best - 0.5, best + 0.5, 40);
 }
 
 // A static scene must equal the convolution of the source with the full static RIR: the split
@@ -341,10 +322,11 @@ TEST(ArraySynthesis, MovingSourceHasNoClicks) {
       SynthesizeArray(room, TwoMicArray(), Static({2.9, 2.2, 1.2}),
                       {{Tone(f0, fs, n), Line({0.8, 0.8, 1.4}, {2.3, 0.8, 1.4}, 1.5)}}, 0.0, n,
                       {.fs_hz = fs, .highpass = false});
-  const Eigen::Index begin = 4000, end = n;
+  const Eigen::Index begin = 4000;
+  const Eigen::VectorXf heard = y.samples.row(1).segment(begin, n - begin).transpose();
   double tone = 0.0, far = 0.0;
   for (double f = 100.0; f < 0.5 * fs - 100.0; f += 5.0) {
-    const double p = std::pow(WindowedDtft(y.samples.row(1), begin, end, f, fs), 2);
+    const double p = std::pow(HannDtftMagnitude(heard, f, fs), 2);
     (std::abs(f - f0) <= 300.0 ? tone : far) += p;
   }
   EXPECT_LT(10.0 * std::log10(far / tone), -60.0);
@@ -366,50 +348,40 @@ TEST(ArraySynthesis, Deterministic) {
   }
 }
 
-void ExpectInputError(const auto& call, const std::string& needle) {
-  try {
-    call();
-    FAIL() << "expected InputError naming '" << needle << "'";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
-}
-
 TEST(ArraySynthesis, BadInputNamesWhatAndWhere) {
   const ShoeboxRoom room{.size_m = {4.0, 3.5, 2.5}};
   const SynthesisOptions o{.fs_hz = 8000.0};
   const Trajectory array = Static({2.9, 2.2, 1.2});
   const Eigen::VectorXf x = WhiteNoise(800, 1);
-  ExpectInputError(
-      [&] {
-        SynthesizeArray(room, TwoMicArray(), array, {{x, {}}}, 0.0, 800, o);
-      },
-      "source 0 trajectory is empty");
-  ExpectInputError([&] { SynthesizeArray(room, TwoMicArray(), {}, {}, 0.0, 800, o); },
-                   "array trajectory is empty");
+  ExpectErrorContaining<InputError>(
+      [&] { SynthesizeArray(room, TwoMicArray(), array, {{x, {}}}, 0.0, 800, o); },
+      {"source 0 trajectory is empty", "at least one pose is needed"});
+  ExpectErrorContaining<InputError>(
+      [&] { SynthesizeArray(room, TwoMicArray(), {}, {}, 0.0, 800, o); },
+      {"array trajectory is empty", "at least one pose is needed"});
   Trajectory back = Line({1.0, 1.0, 1.0}, {1.5, 1.0, 1.0}, 1.0);
   back[1].t_s = 0.0;
-  ExpectInputError(
-      [&] {
-        SynthesizeArray(room, TwoMicArray(), array, {{x, back}}, 0.0, 800, o);
-      },
-      "t_s = 0 at pose 1");
+  ExpectErrorContaining<InputError>(
+      [&] { SynthesizeArray(room, TwoMicArray(), array, {{x, back}}, 0.0, 800, o); },
+      {"source 0 trajectory: t_s = 0 at pose 1", "timestamps must strictly increase"});
   Eigen::VectorXf bad = x;
   bad(17) = std::numeric_limits<float>::quiet_NaN();
-  ExpectInputError(
+  ExpectErrorContaining<InputError>(
       [&] {
         SynthesizeArray(room, TwoMicArray(), array,
                         {{x, Static({1, 1, 1})}, {bad, Static({1, 1, 1})}}, 0.0, 800, o);
       },
-      "source 1 signal: sample 17");
-  ExpectInputError(
+      {"source 1 signal: sample 17 is nan"});
+  // the source leaves the 4 m room; the point where that is caught depends on the block split
+  ExpectErrorContaining<InputError>(
       [&] {
         SynthesizeArray(room, TwoMicArray(), array, {{x, Line({1, 1, 1}, {5, 1, 1}, 0.1)}}, 0.0,
                         800, o);
       },
-      "source = (");
-  EXPECT_THROW(SynthesizeArray(room, TwoMicArray(), array, {}, 0.0, 800, {.fs_hz = 0.0}),
-               ConfigError);
+      {"source = (", "is not strictly inside the room (4, 3.5, 2.5) m"});
+  ExpectErrorContaining<ConfigError>(
+      [&] { SynthesizeArray(room, TwoMicArray(), array, {}, 0.0, 800, {.fs_hz = 0.0}); },
+      {"SynthesisOptions::fs_hz = 0", "violated: std::isfinite(fs_hz) && fs_hz >= 250.0"});
 }
 
 }  // namespace

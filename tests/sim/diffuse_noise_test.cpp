@@ -11,9 +11,12 @@
 
 #include "doaslam/audio/real_fft.hpp"
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam::sim {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 // Welch cross-spectral matrix (Hann, nfft, hop nfft/4) of all channel pairs; returns S[i][j][k].
 std::vector<std::vector<std::vector<std::complex<double>>>> WelchSpectra(const Eigen::MatrixXf& x,
@@ -103,8 +106,13 @@ TEST(DiffuseNoise, SeededAndScaled) {
     const double rms = std::sqrt(a.samples.row(m).cast<double>().squaredNorm() / 16000.0);
     EXPECT_NEAR(rms, 0.5, 0.03) << "channel " << m;
   }
-  EXPECT_THROW(DiffuseNoise(array, 100, {.segment_samples = 7}), ConfigError);
-  EXPECT_THROW(ParseDiffuseField("planar"), InputError);
+  ExpectErrorContaining<ConfigError>(
+      [&] { DiffuseNoise(array, 100, {.segment_samples = 7}); },
+      {"DiffuseNoiseOptions::segment_samples = 7",
+       "violated: segment_samples >= 16 && segment_samples % 2 == 0"});
+  ExpectErrorContaining<InputError>(
+      [] { ParseDiffuseField("planar"); },
+      {"diffuse field 'planar' is unknown", "(known: spherical, cylindrical)"});
 }
 
 }  // namespace

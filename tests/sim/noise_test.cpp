@@ -13,9 +13,12 @@
 #include "doaslam/audio/real_fft.hpp"
 #include "doaslam/dataset/audio_io.hpp"
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam::sim {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 double Rms(const Eigen::VectorXf& x) {
   return std::sqrt(x.cast<double>().squaredNorm() / static_cast<double>(x.size()));
@@ -64,8 +67,10 @@ TEST(Noise, SourceSignalFromWavResamplesAndMixesDown) {
   std::filesystem::remove(file);
   EXPECT_NEAR(static_cast<double>(x.size()), 16000.0, 2.0);
   EXPECT_NEAR(Rms(x.segment(2000, 12000)), 0.4 / std::sqrt(2.0), 0.005);
-  EXPECT_THROW(SourceSignalFromWav(file, 16000.0), Error);
-  EXPECT_THROW(SourceSignalFromWav(file, -1.0), InputError);
+  ExpectErrorContaining<IoError>([&] { SourceSignalFromWav(file, 16000.0); },
+                                 {"cannot read sound file '" + file.string() + "'"});
+  ExpectErrorContaining<InputError>([&] { SourceSignalFromWav(file, -1.0); },
+                                    {"fs_hz = -1", "violated: fs_hz > 0"});
 }
 
 }  // namespace

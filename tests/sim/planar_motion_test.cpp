@@ -7,11 +7,13 @@
 #include <numbers>
 
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam::sim {
 namespace {
 
 using dataset::Waypoint;
+using doaslam::testing::ExpectErrorContaining;
 
 TEST(PlanarMotion, LinearBetweenCornersAndHeldOutside) {
   const PlanarMotion m(
@@ -69,8 +71,10 @@ TEST(PlanarMotion, PathRunsAtConstantSpeedAndLoops) {
 }
 
 TEST(PlanarMotion, RejectsBadWaypoints) {
-  EXPECT_THROW(PlanarMotion({}, 0.4), InputError);
-  EXPECT_THROW(PlanarMotion({{.t_s = 1}, {.t_s = 1}}, 0.4), InputError);
+  ExpectErrorContaining<InputError>([] { PlanarMotion({}, 0.4); },
+                                    {"PlanarMotion", "at least one waypoint is needed"});
+  ExpectErrorContaining<InputError>([] { PlanarMotion({{.t_s = 1}, {.t_s = 1}}, 0.4); },
+                                    {"PlanarMotion", "waypoint times must strictly increase"});
 }
 
 }  // namespace

@@ -10,9 +10,12 @@
 #include <opencv2/imgproc.hpp>
 
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam::sim {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 // a 160 x 120 camera (fovy 60) on a mocap body, `geoms` in the world, one mocap body "thing"
 SceneModel TinyScene(const std::string& world, const std::string& thing) {
@@ -174,10 +177,10 @@ TEST(Renderer, MaskMatchesProjectedBox) {
 
 TEST(Renderer, BadSceneIsAnInputError) {
   SceneModel scene = TinyScene("<geom type=\"nosuch\"/>", "");
-  EXPECT_THROW(Renderer{scene}, InputError);
+  ExpectErrorContaining<InputError>([&] { Renderer{scene}; }, {"MJCF scene: ", "nosuch"});
   scene = TinyScene("", "<geom type=\"sphere\" size=\"0.1\"/>");
   scene.camera = "missing";
-  EXPECT_THROW(Renderer{scene}, InputError);
+  ExpectErrorContaining<InputError>([&] { Renderer{scene}; }, {"scene has no camera 'missing'"});
 }
 
 }  // namespace

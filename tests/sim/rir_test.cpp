@@ -14,10 +14,12 @@
 #include "sim/gcc_phat.hpp"
 #include "sim/reference_rir.hpp"
 #include "sim/test_signals.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam::sim {
 namespace {
 
+using doaslam::testing::ExpectErrorContaining;
 using testing::ReferenceRir;
 using testing::SchroederT60_s;
 using testing::RelativeL2;
@@ -308,35 +310,38 @@ TEST(Rir, ThreadCountDoesNotChangeResult) {
   EXPECT_LT((one - three).norm() / one.norm(), 1e-6);
 }
 
-void ExpectError(const auto& call, const std::string& needle) {
-  try {
-    call();
-    FAIL() << "expected an error naming '" << needle << "'";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
-}
-
 TEST(Rir, BadInputNamesParameterAndValue) {
   const ShoeboxRoom room = SmallRoom();
   const Eigen::Vector3d src(1.1, 0.9, 1.4);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(ComputeRir(room, {4.5, 1.0, 1.0}, TwoMics()), InputError);
-  ExpectError([&] { ComputeRir(room, {4.5, 1.0, 1.0}, TwoMics()); }, "source = (4.5, 1, 1)");
+  const std::string outside = "m is not strictly inside the room (4, 3.5, 2.5) m";
+  ExpectErrorContaining<InputError>([&] { ComputeRir(room, {4.5, 1.0, 1.0}, TwoMics()); },
+                                    {"source = (4.5, 1, 1)", outside});
   Eigen::Matrix3Xd mics = TwoMics();
   mics(2, 1) = -0.1;
-  ExpectError([&] { ComputeRir(room, src, mics); }, "microphone 1 = (2.54, 1.8, -0.1)");
+  ExpectErrorContaining<InputError>([&] { ComputeRir(room, src, mics); },
+                                    {"microphone 1 = (2.54, 1.8, -0.1)", outside});
   mics(2, 1) = nan;
-  ExpectError([&] { ComputeRir(room, src, mics); }, "microphone 1");
-  ExpectError([&] { ComputeRir(room, {nan, 1.0, 1.0}, TwoMics()); }, "source = (nan");
-  ExpectError([&] { ComputeRir(room, src, TwoMics(), {.fs_hz = 0.0}); }, "fs_hz = 0");
-  ExpectError([&] { ComputeRir(room, src, TwoMics(), {.fs_hz = nan}); }, "fs_hz = nan");
-  ExpectError([&] { ComputeRir(room, src, TwoMics(), {.max_order = -2}); }, "max_order = -2");
-  ExpectError([&] { ComputeRir(room, src, TwoMics(), {.num_threads = 0}); }, "num_threads = 0");
+  ExpectErrorContaining<InputError>([&] { ComputeRir(room, src, mics); },
+                                    {"microphone 1 = (2.54, 1.8, nan)", outside});
+  ExpectErrorContaining<InputError>([&] { ComputeRir(room, {nan, 1.0, 1.0}, TwoMics()); },
+                                    {"source = (nan, 1, 1)", outside});
+  ExpectErrorContaining<ConfigError>(
+      [&] { ComputeRir(room, src, TwoMics(), {.fs_hz = 0.0}); },
+      {"RirOptions::fs_hz = 0", "violated: std::isfinite(fs_hz) && fs_hz > 0.0"});
+  ExpectErrorContaining<ConfigError>(
+      [&] { ComputeRir(room, src, TwoMics(), {.fs_hz = nan}); },
+      {"RirOptions::fs_hz = nan", "violated: std::isfinite(fs_hz) && fs_hz > 0.0"});
+  ExpectErrorContaining<ConfigError>([&] { ComputeRir(room, src, TwoMics(), {.max_order = -2}); },
+                                     {"RirOptions::max_order = -2", "violated: max_order >= -1"});
+  ExpectErrorContaining<ConfigError>(
+      [&] { ComputeRir(room, src, TwoMics(), {.num_threads = 0}); },
+      {"RirOptions::num_threads = 0", "violated: num_threads >= 1"});
   ShoeboxRoom bad = room;
   bad.beta[1] = -0.2;
-  ExpectError([&] { ComputeRir(bad, src, TwoMics()); }, "beta[1] (wall x=Lx) = -0.2");
-  EXPECT_THROW(ComputeRir(bad, src, TwoMics()), ConfigError);
+  ExpectErrorContaining<ConfigError>(
+      [&] { ComputeRir(bad, src, TwoMics()); },
+      {"ShoeboxRoom::beta[1] (wall x=Lx) = -0.2", "violated: 0 <= beta < 1"});
 }
 
 }  // namespace

@@ -3,28 +3,20 @@
 #include "doaslam/sim/robot_noise.hpp"
 
 #include <cmath>
-#include <complex>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
 #include "doaslam/error.hpp"
 #include "doaslam/sim/sensor_model.hpp"
+#include "sim/test_signals.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam::sim {
 namespace {
 
-// |DTFT| of Hann-windowed x at f_hz.
-double Magnitude(const Eigen::VectorXf& x, double f_hz, double fs_hz) {
-  std::complex<double> acc = 0.0;
-  const auto n = static_cast<double>(x.size());
-  for (Eigen::Index i = 0; i < x.size(); ++i) {
-    const double w = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * static_cast<double>(i) / n);
-    acc += w * static_cast<double>(x(i)) *
-           std::polar(1.0, -2.0 * std::numbers::pi * f_hz * static_cast<double>(i) / fs_hz);
-  }
-  return std::abs(acc);
-}
+using doaslam::testing::ExpectErrorContaining;
+using testing::HannDtftMagnitude;
 
 // At constant speed the motor whine sits at pole_pairs·G·v/(2πr): the spectrum peaks there and
 // not 1 % beside it; its level is tonal_db_spl_1m at v_ref (4π·p convention).
@@ -34,10 +26,11 @@ TEST(RobotNoise, WhineAtKinematicFrequency) {
   const Eigen::VectorXf x = RobotNoise(Eigen::VectorXd::Constant(32000, v), o);
   const double f_whine =
       o.pole_pairs * o.gear_ratio * v / (2.0 * std::numbers::pi * o.wheel_radius_m);
-  EXPECT_GT(Magnitude(x, f_whine, fs), 30.0 * Magnitude(x, 1.01 * f_whine, fs));
-  EXPECT_GT(Magnitude(x, f_whine, fs), 30.0 * Magnitude(x, 0.99 * f_whine, fs));
+  const auto magnitude = [&](double f_hz) { return HannDtftMagnitude(x, f_hz, fs); };
+  EXPECT_GT(magnitude(f_whine), 30.0 * magnitude(1.01 * f_whine));
+  EXPECT_GT(magnitude(f_whine), 30.0 * magnitude(0.99 * f_whine));
   // Hann-windowed DTFT of a sine of amplitude A over n samples peaks at A·n/4
-  const double amplitude = 4.0 * Magnitude(x, f_whine, fs) / 32000.0 / (4.0 * std::numbers::pi);
+  const double amplitude = 4.0 * magnitude(f_whine) / 32000.0 / (4.0 * std::numbers::pi);
   EXPECT_NEAR(PascalToDbSpl(amplitude / std::sqrt(2.0)), o.tonal_db_spl_1m, 0.2);
 }
 
@@ -62,14 +55,14 @@ TEST(RobotNoise, SpeedProfileAndBadInput) {
   EXPECT_NEAR(v(8000), 1.0, 1e-9);
   Eigen::VectorXd bad = Eigen::VectorXd::Ones(10);
   bad(3) = -1.0;
-  try {
-    RobotNoise(bad, {});
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("speed_mps[3] = -1"), std::string::npos) << e.what();
-  }
-  EXPECT_THROW(RobotNoise(Eigen::VectorXd::Ones(10), {.gear_ratio = 0.0}), ConfigError);
-  EXPECT_THROW(ParseRobotKind("drone"), InputError);
+  ExpectErrorContaining<InputError>([&] { RobotNoise(bad, {}); },
+                                    {"speed_mps[3] = -1", "violated: finite and >= 0"});
+  ExpectErrorContaining<ConfigError>(
+      [] { RobotNoise(Eigen::VectorXd::Ones(10), {.gear_ratio = 0.0}); },
+      {"RobotNoiseOptions::gear_ratio = 0", "violated: gear_ratio > 0.0"});
+  ExpectErrorContaining<InputError>(
+      [] { ParseRobotKind("drone"); },
+      {"robot kind 'drone' is unknown", "(known: small-wheeled, large-wheeled)"});
   EXPECT_EQ(ParseRobotKind(ToString(RobotKind::kLargeWheeled)), RobotKind::kLargeWheeled);
 }
 

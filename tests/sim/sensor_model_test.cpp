@@ -9,9 +9,12 @@
 #include <gtest/gtest.h>
 
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam::sim {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 AudioSignal TonePa(double level_db_spl, double f_hz, double fs_hz, Eigen::Index n) {
   AudioSignal s{.sample_rate_hz = fs_hz, .samples = Eigen::MatrixXf(2, n)};
@@ -72,8 +75,10 @@ TEST(SensorModel, DecimationTo16kHzPassesTheBandAndRejectsAliases) {
     const SensorOutput out = Digitize(TonePa(94.0, f_hz, fs_in, n), options);
     EXPECT_LT(level_dbfs(out) - reference_dbfs, -60.0) << f_hz << " Hz";
   }
-  EXPECT_THROW(Digitize(TonePa(94.0, 1000.0, fs_in, 100), {.output_rate_hz = -16000.0}),
-               ConfigError);
+  ExpectErrorContaining<ConfigError>(
+      [&] { Digitize(TonePa(94.0, 1000.0, fs_in, 100), {.output_rate_hz = -16000.0}); },
+      {"SensorOptions::output_rate_hz = -16000",
+       "violated: output_rate_hz == 0.0 || (std::isfinite(output_rate_hz) && output_rate_hz > 0.0)"});
 }
 
 TEST(SensorModel, SeededNoiseAndBadInput) {
@@ -84,8 +89,11 @@ TEST(SensorModel, SeededNoiseAndBadInput) {
                Digitize(silence, {.seed = 8}).signal.samples);
   AudioSignal bad = silence;
   bad.samples(1, 5) = std::numeric_limits<float>::infinity();
-  EXPECT_THROW(Digitize(bad), InputError);
-  EXPECT_THROW(Digitize(silence, {.dbfs_at_94_db_spl = std::nan("")}), ConfigError);
+  ExpectErrorContaining<InputError>([&] { Digitize(bad); },
+                                    {"Digitize", "the pressure signal has a non-finite sample"});
+  ExpectErrorContaining<ConfigError>(
+      [&] { Digitize(silence, {.dbfs_at_94_db_spl = std::nan("")}); },
+      {"SensorOptions::dbfs_at_94_db_spl = nan", "violated: std::isfinite(dbfs_at_94_db_spl)"});
 }
 
 }  // namespace

@@ -26,6 +26,7 @@
 #include "doaslam/sim/scenario_motion.hpp"
 #include "doaslam/sim/scene_model.hpp"
 #include "doaslam/sim/trajectory_sampling.hpp"
+#include "support/expect_error.hpp"
 #include "support/temp_dir.hpp"
 
 namespace doaslam::sim {

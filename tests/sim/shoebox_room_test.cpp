@@ -8,9 +8,12 @@
 #include <gtest/gtest.h>
 
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam::sim {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 // acoustics.md §10: β = 0.7851 at T60 = 0.3 s and 0.8990 at 0.6 s for a 6×5×3 m room.
 TEST(ShoeboxRoom, SabineInversionMatchesSpecFigures) {
@@ -38,50 +41,42 @@ TEST(ShoeboxRoom, DefaultRirSamples) {
 }
 
 TEST(ShoeboxRoom, ImpossibleT60NamesParameterAndValue) {
-  try {
-    SabineBetaFromT60({6.0, 5.0, 3.0}, 0.05, 343.0);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("t60_s = 0.05"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("absorption"), std::string::npos) << e.what();
-  }
-  EXPECT_THROW(SabineBetaFromT60({6.0, 5.0, 3.0}, -1.0, 343.0), InputError);
-  EXPECT_THROW(SabineBetaFromT60({6.0, 5.0, 3.0}, std::numeric_limits<double>::quiet_NaN(), 343.0),
-               InputError);
+  const Eigen::Vector3d size(6.0, 5.0, 3.0);
+  ExpectErrorContaining<InputError>([&] { SabineBetaFromT60(size, 0.05, 343.0); },
+                                    {"t60_s = 0.05", "needs absorption", "> 1"});
+  ExpectErrorContaining<InputError>([&] { SabineBetaFromT60(size, -1.0, 343.0); },
+                                    {"t60_s = -1", "violated: finite and > 0 s"});
+  ExpectErrorContaining<InputError>(
+      [&] { SabineBetaFromT60(size, std::numeric_limits<double>::quiet_NaN(), 343.0); },
+      {"t60_s = nan", "violated: finite and > 0 s"});
 }
 
 TEST(ShoeboxRoom, ValidateNamesField) {
   ShoeboxRoom room;
   room.beta[3] = 1.0;
-  try {
-    room.Validate();
-    FAIL() << "expected ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("beta[3] (wall y=Ly) = 1"), std::string::npos) << e.what();
-  }
+  ExpectErrorContaining<ConfigError>([&] { room.Validate(); },
+                                     {"beta[3] (wall y=Ly) = 1", "violated: 0 <= beta < 1"});
   room = ShoeboxRoom{};
   room.size_m.y() = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(room.Validate(), ConfigError);
+  ExpectErrorContaining<ConfigError>(
+      [&] { room.Validate(); },
+      {"ShoeboxRoom::size_m = (6, nan, 3)", "violated: every side finite and > 0 m"});
   room = ShoeboxRoom{.c_mps = 0.0};
-  try {
-    room.Validate();
-    FAIL() << "expected ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("c_mps = 0"), std::string::npos) << e.what();
-  }
+  ExpectErrorContaining<ConfigError>(
+      [&] { room.Validate(); },
+      {"ShoeboxRoom::c_mps = 0", "violated: std::isfinite(c_mps) && c_mps > 0.0"});
 }
 
 TEST(ShoeboxRoom, OutsidePointNamesWhat) {
   const ShoeboxRoom room;
   EXPECT_NO_THROW(CheckInsideRoom(room, {1.0, 1.0, 1.0}, "source"));
-  try {
-    CheckInsideRoom(room, {6.5, 1.0, 1.0}, "microphone 2");
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("microphone 2 = (6.5, 1, 1)"), std::string::npos)
-        << e.what();
-  }
-  EXPECT_THROW(CheckInsideRoom(room, {0.0, 1.0, 1.0}, "source"), InputError);
+  ExpectErrorContaining<InputError>(
+      [&] { CheckInsideRoom(room, {6.5, 1.0, 1.0}, "microphone 2"); },
+      {"microphone 2 = (6.5, 1, 1)", "not strictly inside the room (6, 5, 3) m"});
+  // a point on a wall is outside too: the check is strict
+  ExpectErrorContaining<InputError>(
+      [&] { CheckInsideRoom(room, {0.0, 1.0, 1.0}, "source"); },
+      {"source = (0, 1, 1)", "not strictly inside the room (6, 5, 3) m"});
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) doaslam authors
-// Seeded test signals and a plain convolution for the acoustics references.
+// Seeded test signals, a plain convolution and spectral probes for the acoustics references.
 #pragma once
 
 #include <cmath>
+#include <complex>
+#include <numbers>
 #include <random>
 
 #include <Eigen/Core>
@@ -32,6 +34,20 @@ inline Eigen::MatrixXd Convolve(const Eigen::MatrixXf& h, const Eigen::VectorXf&
     }
   }
   return y;
+}
+
+/// |Σ w[i]·x[i]·e^{−2πi·f·i/fs}|: the DTFT magnitude at f_hz of x under a Hann window w spanning
+/// all of x. A sine of amplitude A at f_hz over n samples gives A·n/4.
+inline double HannDtftMagnitude(const Eigen::Ref<const Eigen::VectorXf>& x, double f_hz,
+                                double fs_hz) {
+  std::complex<double> acc = 0.0;
+  const auto n = static_cast<double>(x.size());
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const double w = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * static_cast<double>(i) / n);
+    acc += w * static_cast<double>(x(i)) *
+           std::polar(1.0, -2.0 * std::numbers::pi * f_hz * static_cast<double>(i) / fs_hz);
+  }
+  return std::abs(acc);
 }
 
 /// Maximiser of a unimodal f on [lo, hi] by golden-section search (`iterations` shrinks of 0.618).

@@ -40,6 +40,9 @@ inline Eigen::Isometry3d PoseAt(double t_s, double phase) {
 /// two objects, DOA labels every 8 ms.
 inline SyntheticSequence MakeSyntheticSequence(int frames, unsigned seed) {
   std::mt19937 rng(seed);
+  // images from their own generator: cv::randu would draw from OpenCV's process-wide RNG, whose
+  // state depends on what ran before, so equal seeds would not give equal images
+  cv::RNG image_rng(seed);
   SyntheticSequence s;
   s.info = {.name = "synthetic", .duration_s = frames / 30.0, .origin = dataset::Origin::kSimulated,
             .generator = dataset::Generator{.scenario = "unit-test", .seed = seed,
@@ -51,8 +54,8 @@ inline SyntheticSequence MakeSyntheticSequence(int frames, unsigned seed) {
     const double t_s = 1000.0 + i / 30.0;
     s.frame_t_s.push_back(t_s);
     cv::Mat rgb(48, 64, CV_8UC3), depth(48, 64, CV_16UC1), mask(48, 64, CV_16UC1);
-    cv::randu(rgb, 0, 256);
-    cv::randu(depth, 0, 65536);
+    image_rng.fill(rgb, cv::RNG::UNIFORM, 0, 256);
+    image_rng.fill(depth, cv::RNG::UNIFORM, 0, 65536);
     mask.setTo(0);
     mask(cv::Rect(i, 10, 12, 20)).setTo(1);
     mask(cv::Rect(40, 5, 10, 10)).setTo(2);

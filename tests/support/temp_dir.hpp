@@ -8,8 +8,6 @@
 #include <random>
 #include <string>
 
-#include <gtest/gtest.h>
-
 namespace doaslam::testing {
 
 class TempDir {
@@ -40,19 +38,5 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
-
-/// Runs `fn`, expects an exception of type E whose message contains every one of `parts`.
-template <typename E, typename Fn>
-void ExpectErrorContaining(Fn&& fn, std::initializer_list<std::string> parts) {
-  try {
-    fn();
-    ADD_FAILURE() << "no exception; expected one mentioning '" << *parts.begin() << "'";
-  } catch (const E& e) {
-    const std::string what = e.what();
-    for (const auto& part : parts) {
-      EXPECT_NE(what.find(part), std::string::npos) << "message: " << what << "\nmissing: " << part;
-    }
-  }
-}
 
 }  // namespace doaslam::testing

@@ -11,11 +11,12 @@
 #include "doaslam/dataset/sequence.hpp"
 #include "doaslam/eval/trajectory_error.hpp"
 #include "doaslam/vo/rgbd_odometry.hpp"
+#include "support/tum_slice.hpp"
 
 namespace doaslam::vo {
 namespace {
 
-const std::filesystem::path kSlice = "../shared/data/tum_fr1_xyz_120";
+using doaslam::testing::kTumSlice;
 
 struct SliceRun {
   Trajectory trajectory;
@@ -24,7 +25,7 @@ struct SliceRun {
 
 SliceRun RunSlice() {
   cv::setNumThreads(1);
-  const auto seq = dataset::Sequence::Open(kSlice);
+  const auto seq = dataset::Sequence::Open(kTumSlice);
   RgbdOdometry vo(seq.GetCalibration().camera);
   SliceRun run;
   for (std::size_t i = 0; i < seq.Frames().size(); ++i) {
@@ -36,8 +37,8 @@ SliceRun RunSlice() {
 }
 
 TEST(TumSliceVo, AteBelowOnePointFiveCentimetresAndNoLostFrame) {
-  ASSERT_TRUE(std::filesystem::is_directory(kSlice)) << "run the tests from the repository root";
-  const auto seq = dataset::Sequence::Open(kSlice);
+  ASSERT_TRUE(std::filesystem::is_directory(kTumSlice)) << "run the tests from the repository root";
+  const auto seq = dataset::Sequence::Open(kTumSlice);
   ASSERT_TRUE(seq.GetCalibration().camera.HasDistortion());
   const SliceRun run = RunSlice();
   ASSERT_EQ(run.trajectory.size(), seq.Frames().size());

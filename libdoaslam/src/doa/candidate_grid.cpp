@@ -24,11 +24,11 @@ double WrapAngle_rad(double angle_rad) {
   return a;
 }
 
-int CandidateGrid::NearestIndex(double azimuth_rad_in) const {
+int NearestAzimuthIndex(const Eigen::VectorXd& azimuth_rad, double target_rad) {
   int best = 0;
   double best_error = 10.0;
-  for (int i = 0; i < NumAzimuths(); ++i) {
-    const double error = std::abs(WrapAngle_rad(azimuth_rad[i] - azimuth_rad_in));
+  for (int i = 0; i < azimuth_rad.size(); ++i) {
+    const double error = std::abs(WrapAngle_rad(azimuth_rad[i] - target_rad));
     if (error < best_error) {
       best_error = error;
       best = i;
@@ -36,6 +36,8 @@ int CandidateGrid::NearestIndex(double azimuth_rad_in) const {
   }
   return best;
 }
+
+int CandidateGrid::NearestIndex(double target_rad) const { return NearestAzimuthIndex(azimuth_rad, target_rad); }
 
 CandidateGrid MakeCandidateGrid(const ArrayGeometry& array, const CandidateGridOptions& options) {
   options.Validate();

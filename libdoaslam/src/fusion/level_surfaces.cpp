@@ -13,6 +13,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "doaslam/error.hpp"
+#include "depth_check.hpp"
 
 namespace doaslam {
 
@@ -106,6 +107,7 @@ std::optional<PlaneFit> BestPlane(const std::vector<Eigen::Vector3d>& points,
 }  // namespace
 
 LevelSurfaces LevelSurfaces::Of(const cv::Mat& depth_m, const PinholeCamera& cam) {
+  detail::RequireDepthOfCamera(depth_m, cam, "LevelSurfaces::Of");
   LevelSurfaces s{.level = cv::Mat(depth_m.size(), CV_8U, cv::Scalar(0)),
                   .height_m = cv::Mat(depth_m.size(), CV_32F)};
   const LevelTest level_towards_below(cam);
@@ -124,6 +126,7 @@ LevelSurfaces LevelSurfaces::Of(const cv::Mat& depth_m, const PinholeCamera& cam
 }
 
 cv::Mat FloorPlane::HeightMap(const cv::Mat& depth_m, const PinholeCamera& cam) const {
+  detail::RequireDepthOfCamera(depth_m, cam, "FloorPlane::HeightMap");
   cv::Mat height(depth_m.size(), CV_32F);
   // copies, so that the row loop is vectorised
   const double up_x = up_in_cam.x(), cx = cam.cx, fx = cam.fx, height_m = camera_height_m;
@@ -155,6 +158,7 @@ void FloorOptions::Validate() const {
 std::optional<FloorPlane> EstimateFloor(const cv::Mat& depth_m, const PinholeCamera& cam,
                                         const FloorOptions& options) {
   options.Validate();
+  detail::RequireDepthOfCamera(depth_m, cam, "EstimateFloor");
   // sampled points level towards the pixel below and from the pixel above: the foot of a wall,
   // level towards the floor below it, would tilt a floor seen only far away
   std::vector<Eigen::Vector3d> points;

@@ -37,6 +37,7 @@ DoaOptions RobotNoiseDoaOptions() {
 void PipelineOptions::Validate() const {
   doa.Validate();
   zones.Validate();
+  odometry.Validate();
   constexpr const char* kOwner = "PipelineOptions";
   DOASLAM_CHECK_OPTION(kOwner, fixed_half_width_deg, fixed_half_width_deg > 0 && fixed_half_width_deg <= 90);
   DOASLAM_CHECK_OPTION(kOwner, audio_chunk_samples, audio_chunk_samples > 0);
@@ -53,6 +54,8 @@ FusionPipeline::FusionPipeline(const MethodSpec& method, const PinholeCamera& ca
   if (method.mask == MaskSource::kFixedZones) {
     // the paper's fixed baseline: one width for every zone, whatever the range or the coverage
     options_.zones.zones.min_half_width_deg = options_.fixed_half_width_deg;
+    options_.zones.zones.max_half_width_deg =
+        std::max(options_.zones.zones.max_half_width_deg, options_.fixed_half_width_deg);
     options_.zones.source_radius_m = 0.0;
     options_.zones.max_band_fraction = 1.0;
   }
@@ -99,6 +102,17 @@ PipelineTimings FusionPipeline::Execute(const AudioSignal* audio, double audio_s
     }
     localizer = MakeDoaLocalizer(*array_, options_.doa);
   }
+  // everything that can throw on bad options is built before the audio thread starts
+  vo::RgbdOdometry odometry(camera_, options_.odometry);
+  const ZoneMasker masker(AzimuthProjector(camera_, cam_from_array_),
+                          uses_doa ? grid.azimuth_rad : Eigen::VectorXd::Zero(2),
+                          options_.zones);
+  RgbdInput input;
+  bool have_image = next_image(input);
+  // the sensor clock's origin for --realtime: whichever of audio and camera starts first
+  const double origin_s = uses_doa && have_image ? std::min(audio_start_s, input.t_s)
+                          : have_image           ? input.t_s
+                                                 : audio_start_s;
   PipelineTimings timings;
   const auto start = Clock::now();
 
@@ -129,7 +143,9 @@ PipelineTimings FusionPipeline::Execute(const AudioSignal* audio, double audio_s
         const Eigen::Index n = audio->NumFrames(), chunk = options_.audio_chunk_samples;
         for (Eigen::Index first = 0; first < n; first += chunk) {
           const Eigen::Index count = std::min(chunk, n - first);
-          if (options_.realtime) SleepUntil(start, static_cast<double>(first + count) / audio->sample_rate_hz);
+          if (options_.realtime) {
+            SleepUntil(start, audio_start_s - origin_s + static_cast<double>(first + count) / audio->sample_rate_hz);
+          }
           bool open = true;
           Clock::duration waiting{};  // time blocked on a full queue is not DOA compute
           const auto t0 = Clock::now();
@@ -149,27 +165,25 @@ PipelineTimings FusionPipeline::Execute(const AudioSignal* audio, double audio_s
   }
 
   // vision thread (this one): DOA frames of each image -> mask -> odometry
-  vo::RgbdOdometry odometry(camera_, options_.odometry);
-  const ZoneMasker masker(AzimuthProjector(camera_, cam_from_array_),
-                          uses_doa ? grid.azimuth_rad : Eigen::VectorXd::Zero(2),
-                          options_.zones);
   std::deque<DoaFrame> history;
   DoaFrame incoming;
   bool audio_done = !uses_doa;
-  double first_image_t_s = 0.0;
-  vo::FrameResult last;
-  RgbdInput input;
+  // the pose a dropped image reports: the last one the odometry gave
+  Eigen::Isometry3d last_world_from_cam = Eigen::Isometry3d::Identity();
+  vo::TrackingState last_state = vo::TrackingState::kNotInitialised;
   try {
-    while (next_image(input)) {
-      if (timings.images++ == 0) first_image_t_s = input.t_s;
+    for (; have_image; have_image = next_image(input)) {
+      ++timings.images;
       PipelineFrame out;
       if (options_.realtime) {
         // an image is due at its timestamp; one that is already an interval late is dropped
-        const double due_s = input.t_s - first_image_t_s;
+        const double due_s = input.t_s - origin_s;
         const double now_s = Seconds(Clock::now() - start);
         if (now_s > due_s + image_interval_s) {
           ++timings.dropped;
-          out.odometry = last;
+          out.odometry.t_s = input.t_s;
+          out.odometry.world_from_cam = last_world_from_cam;
+          out.odometry.state = last_state;
           out.dropped = true;
           on_frame(input, out);
           continue;
@@ -181,6 +195,8 @@ PipelineTimings FusionPipeline::Execute(const AudioSignal* audio, double audio_s
         const double horizon_s = input.t_s + 0.5 * image_interval_s;
         while (!audio_done && (history.empty() || history.back().t_s < horizon_s)) {
           if (!queue.Pop(incoming)) {
+            // the producer is done: it wrote audio_error before saying so
+            if (audio_error) std::rethrow_exception(audio_error);
             audio_done = true;
             break;
           }
@@ -212,7 +228,8 @@ PipelineTimings FusionPipeline::Execute(const AudioSignal* audio, double audio_s
         out.odometry = odometry.Track(input.image, input.depth_m, input.t_s, out.mask);
         timings.vo_compute_s += Seconds(Clock::now() - t0);
       }
-      last = out.odometry;
+      last_world_from_cam = out.odometry.world_from_cam;
+      last_state = out.odometry.state;
       on_frame(input, out);
     }
     // drain the remaining DOA frames so on_doa sees the whole recording

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "doaslam/doa/candidate_grid.hpp"
 #include "doaslam/error.hpp"
 
 namespace doaslam {
@@ -14,21 +15,10 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-int NearestCandidate(const Eigen::VectorXd& azimuth_rad, double az) {
-  int best = 0;
-  double best_d = 1e9;
-  for (int i = 0; i < azimuth_rad.size(); ++i) {
-    const double d = std::abs(std::remainder(azimuth_rad(i) - az, 2.0 * std::numbers::pi));
-    if (d < best_d) {
-      best_d = d;
-      best = i;
-    }
-  }
-  return best;
-}
-
 // number of grid steps the zone grows from `peak` in direction `step` (+1 or -1)
 int GrowSteps(const Eigen::VectorXf& w, int peak, int step, int max_steps, double keep_fraction) {
+  // a peak without weight (a doa.txt may say 0) has nothing to grow along
+  if (!(w(peak) > 0.0f)) return 0;
   const int n = static_cast<int>(w.size());
   const float floor = static_cast<float>(keep_fraction) * w(peak);
   int steps = 0;
@@ -73,7 +63,7 @@ std::vector<SoundZone> ZonesFromWeights(const Eigen::VectorXd& azimuth_rad,
   for (double peak_az : peak_azimuths_rad) {
     SoundZone zone{.center_rad = peak_az, .low_rad = peak_az - min_half_rad, .high_rad = peak_az + min_half_rad};
     if (options.adaptive) {
-      const int peak = NearestCandidate(azimuth_rad, peak_az);
+      const int peak = NearestAzimuthIndex(azimuth_rad, peak_az);
       const double up = GrowSteps(weights, peak, +1, max_steps, options.keep_fraction) * step_rad;
       const double down = GrowSteps(weights, peak, -1, max_steps, options.keep_fraction) * step_rad;
       zone.high_rad = peak_az + std::max(up, min_half_rad);
@@ -109,6 +99,11 @@ std::optional<std::pair<int, int>> ZoneColumns(const SoundZone& zone, const Azim
     }
   }
   if (lo > hi) return std::nullopt;  // entirely behind the camera
+  // a ray grazing the image plane projects to ~fx * 1e6 px: clamp before the cast to int, far
+  // enough out that the band is the same
+  const double reach = width + options.dilate_px + 1.0;
+  lo = std::clamp(lo, -reach, 2.0 * reach);
+  hi = std::clamp(hi, -reach, 2.0 * reach);
   const int first = std::max(0, static_cast<int>(std::floor(lo)) - options.dilate_px);
   const int last = std::min(width - 1, static_cast<int>(std::ceil(hi)) + options.dilate_px);
   if (first > last) return std::nullopt;  // entirely outside the field of view

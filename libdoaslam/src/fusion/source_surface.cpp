@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "doaslam/error.hpp"
+#include "depth_check.hpp"
 
 namespace doaslam {
 
@@ -27,8 +28,10 @@ std::optional<std::pair<int, int>> StripColumns(const AzimuthProjector& projecto
   const auto band = ZoneColumns(zone, projector);
   if (!band) return std::nullopt;
   const auto center = projector.FarFieldColumn(zone.center_rad);
-  // behind the camera the centre is taken on the side of the band nearer to it in azimuth
-  const double u = center ? *center : (zone.center_rad > 0 ? band->first : band->second);
+  // behind the camera the centre is taken on the side of the band it lies towards: the border
+  // its direction points to (camera x to the right), whatever the array's mounting
+  const bool to_the_right = (projector.CamFromArray().linear() * DirectionInArray(zone.center_rad)).x() > 0.0;
+  const double u = center ? *center : (to_the_right ? band->second : band->first);
   const double u_in_band = std::clamp(u, static_cast<double>(band->first), static_cast<double>(band->second));
   const int first = std::max(band->first, static_cast<int>(std::floor(u_in_band - half_width_px)));
   const int last = std::min(band->second, static_cast<int>(std::ceil(u_in_band + half_width_px)));
@@ -52,11 +55,7 @@ std::optional<SourceSurface> FindSourceSurface(const cv::Mat& depth_m, const Azi
                                                const FloorPlane* floor) {
   options.Validate();
   const auto& cam = projector.Camera();
-  if (depth_m.type() != CV_32FC1 || depth_m.rows != cam.height || depth_m.cols != cam.width) {
-    throw InputError("FindSourceSurface: depth must be CV_32F of " + std::to_string(cam.width) + "x" +
-                     std::to_string(cam.height) + ", got " + std::to_string(depth_m.cols) + "x" +
-                     std::to_string(depth_m.rows));
-  }
+  detail::RequireDepthOfCamera(depth_m, cam, "FindSourceSurface");
   const auto strip = StripColumns(projector, zone, cam.fx * std::tan(options.strip_half_width_deg * kDegToRad));
   if (!strip) return std::nullopt;
 

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "doaslam/error.hpp"
+#include "depth_check.hpp"
 
 namespace doaslam {
 
@@ -70,10 +71,7 @@ ZoneMasker::ZoneMasker(const AzimuthProjector& projector, const Eigen::VectorXd&
 ZoneMaskResult ZoneMasker::Compute(const std::vector<const DoaFrame*>& frames, const cv::Mat& depth_m) const {
   const auto& cam = projector_.Camera();
   const bool has_depth = !depth_m.empty();
-  if (has_depth && (depth_m.type() != CV_32FC1 || depth_m.rows != cam.height || depth_m.cols != cam.width)) {
-    throw InputError("ZoneMasker: depth must be CV_32F of the camera size " + std::to_string(cam.width) + "x" +
-                     std::to_string(cam.height));
-  }
+  if (has_depth) detail::RequireDepthOfCamera(depth_m, cam, "ZoneMasker");
   if (options_.depth_refined && !has_depth) throw InputError("ZoneMasker: depth refinement needs a depth image");
 
   // the zones of every peak of every frame, with the source surface along each centre

@@ -5,9 +5,12 @@
 #include <gtest/gtest.h>
 
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 // Pair distances of the Azure Kinect layout: 40 mm centre-outer and adjacent, 69.3 mm two apart,
 // 80 mm opposite (doa.md section 6).
@@ -40,15 +43,13 @@ TEST(AzureKinectCamFromArray, AxesAndOffset) {
 
 TEST(ArrayGeometry, ValidateRejectsBadLayouts) {
   ArrayGeometry one{.name = "one", .mic_positions_m = Eigen::Matrix3Xd::Zero(3, 1)};
-  EXPECT_THROW(one.Validate(), ConfigError);
+  ExpectErrorContaining<ConfigError>([&] { one.Validate(); },
+                                     {"ArrayGeometry 'one' has 1 microphone(s)", "at least 2 are needed"});
   ArrayGeometry twins{.name = "twins", .mic_positions_m = Eigen::Matrix3Xd::Zero(3, 2)};
-  try {
-    twins.Validate();
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("microphones 0 and 1 coincide"), std::string::npos);
-  }
-  EXPECT_THROW(BuiltinArray("respeaker"), InputError);
+  ExpectErrorContaining<ConfigError>([&] { twins.Validate(); },
+                                     {"ArrayGeometry 'twins': microphones 0 and 1 coincide"});
+  ExpectErrorContaining<InputError>([] { BuiltinArray("respeaker"); },
+                                    {"unknown built-in array 'respeaker'", "(known: azure-kinect)"});
 }
 
 }  // namespace

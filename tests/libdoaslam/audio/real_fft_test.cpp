@@ -10,9 +10,12 @@
 #include <gtest/gtest.h>
 
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 class RealFftTest : public ::testing::TestWithParam<int> {};
 
@@ -48,12 +51,7 @@ TEST_P(RealFftTest, MatchesBruteForceDft) {
 INSTANTIATE_TEST_SUITE_P(Sizes, RealFftTest, ::testing::Values(2, 16, 256, 510));
 
 TEST(RealFft, RejectsTooSmallSize) {
-  try {
-    RealFft fft(1);
-    FAIL() << "expected ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("n >= 2"), std::string::npos) << e.what();
-  }
+  ExpectErrorContaining<ConfigError>([] { RealFft fft(1); }, {"RealFft: n = 1", "violated: n >= 2"});
 }
 
 }  // namespace

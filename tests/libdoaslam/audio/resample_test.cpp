@@ -8,9 +8,12 @@
 
 #include "doaslam/audio/audio_signal.hpp"
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 // Amplitude of a tone at f_hz in x (single-bin DFT projection over the middle of the signal).
 double ToneAmplitude(const Eigen::RowVectorXf& x, double fs_hz, double f_hz) {
@@ -45,10 +48,13 @@ TEST(Resample, DecimatesWithoutAliasing) {
 
 TEST(Resample, RejectsBadRatesAndEmptySignals) {
   AudioSignal in{.sample_rate_hz = 16000.0, .samples = Eigen::MatrixXf::Zero(1, 10)};
-  EXPECT_THROW(Resample(in, 0.0), InputError);
-  EXPECT_THROW(Resample(in, std::nan("")), InputError);
+  ExpectErrorContaining<InputError>([&] { Resample(in, 0.0); },
+                                    {"Resample: target_rate_hz = 0.000000", "expected a positive rate"});
+  ExpectErrorContaining<InputError>([&] { Resample(in, std::nan("")); },
+                                    {"Resample: target_rate_hz = nan", "expected a positive rate"});
   AudioSignal empty{.sample_rate_hz = 16000.0, .samples = Eigen::MatrixXf(1, 0)};
-  EXPECT_THROW(Resample(empty, 8000.0), InputError);
+  ExpectErrorContaining<InputError>([&] { Resample(empty, 8000.0); },
+                                    {"Resample: the input signal is empty"});
 }
 
 }  // namespace

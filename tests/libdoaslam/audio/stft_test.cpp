@@ -10,9 +10,12 @@
 #include <gtest/gtest.h>
 
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 // Frames from irregular pushes equal the windowed DFT of samples [t*H, t*H + N), computed
 // directly in double precision, with centre timestamps (t*H + N/2) / fs.
@@ -79,20 +82,20 @@ TEST(Stft, FrameRateAndBand) {
 TEST(Stft, RejectsBadOptions) {
   StftOptions nyquist;
   nyquist.last_bin = 128;
-  try {
-    Stft(7, nyquist);
-    FAIL() << "expected ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("StftOptions::last_bin = 128; violated"),
-              std::string::npos);
-  }
+  ExpectErrorContaining<ConfigError>(
+      [&] { Stft(7, nyquist); },
+      {"StftOptions::last_bin = 128", "violated: last_bin >= first_bin && last_bin < frame_length / 2"});
   StftOptions dc;
   dc.first_bin = 0;
-  EXPECT_THROW(Stft(7, dc), ConfigError);
+  ExpectErrorContaining<ConfigError>([&] { Stft(7, dc); },
+                                     {"StftOptions::first_bin = 0", "violated: first_bin >= 1"});
   StftOptions hop;
   hop.hop_length = 300;
-  EXPECT_THROW(Stft(7, hop), ConfigError);
-  EXPECT_THROW(Stft(0, StftOptions{}), InputError);
+  ExpectErrorContaining<ConfigError>(
+      [&] { Stft(7, hop); },
+      {"StftOptions::hop_length = 300", "violated: hop_length >= 1 && hop_length <= frame_length"});
+  ExpectErrorContaining<InputError>([] { Stft(0, StftOptions{}); },
+                                    {"Stft: 0 channels; at least 1 is needed"});
 }
 
 }  // namespace

@@ -10,10 +10,13 @@
 #include "doaslam/doa/make_localizer.hpp"
 #include "doaslam/error.hpp"
 #include "support/doa_scoring.hpp"
+#include "support/expect_error.hpp"
 #include "support/free_field_synth.hpp"
 
 namespace doaslam {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 constexpr double kFs = 16000.0;
 
@@ -52,41 +55,26 @@ TEST(DoaMethod, ParseRoundTripAndUnknownName) {
                       DoaMethod::kMusic, DoaMethod::kNormMusic}) {
     EXPECT_EQ(ParseDoaMethod(ToString(m)), m);
   }
-  try {
-    ParseDoaMethod("beamformer");
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("'beamformer'"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("srp-phat"), std::string::npos);
-  }
+  ExpectErrorContaining<InputError>(
+      [] { ParseDoaMethod("beamformer"); },
+      {"unknown DOA method 'beamformer'", "(known: dprtf, srp-phat, gcc-phat, music, normmusic)"});
 }
 
 TEST(MakeDoaLocalizer, RejectsBadOptionsAndGeometry) {
   DoaOptions options;
   options.music.num_sources = 7;
   options.method = DoaMethod::kMusic;
-  try {
-    MakeDoaLocalizer(AzureKinectArray(), options);
-    FAIL() << "expected ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("num_sources"), std::string::npos);
-  }
+  ExpectErrorContaining<ConfigError>(
+      [&] { MakeDoaLocalizer(AzureKinectArray(), options); },
+      {"MusicOptions::num_sources = 7", "violated: num_sources < number of microphones (7)"});
   options = {};
   options.cgmm.variance = -0.1;
-  try {
-    MakeDoaLocalizer(AzureKinectArray(), options);
-    FAIL() << "expected ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("CgmmOptions::variance = -0.1; violated: "),
-              std::string::npos);
-  }
+  ExpectErrorContaining<ConfigError>(
+      [&] { MakeDoaLocalizer(AzureKinectArray(), options); },
+      {"CgmmOptions::variance = -0.1", "violated: std::isfinite(variance) && variance > 0"});
   const ArrayGeometry one{.name = "mono", .mic_positions_m = Eigen::Matrix3Xd::Zero(3, 1)};
-  try {
-    MakeDoaLocalizer(one, DoaOptions{});
-    FAIL() << "expected ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("at least 2"), std::string::npos);
-  }
+  ExpectErrorContaining<ConfigError>([&] { MakeDoaLocalizer(one, DoaOptions{}); },
+                                     {"ArrayGeometry 'mono' has 1 microphone(s)", "at least 2 are needed"});
 }
 
 }  // namespace

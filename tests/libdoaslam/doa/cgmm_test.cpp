@@ -10,10 +10,13 @@
 #include <gtest/gtest.h>
 
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 #include "support/temp_dir.hpp"
 
 namespace doaslam {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 // 12 candidates, 30 feature slots with template phases 2 pi (i+1)(s+1) / 37 (modulus 0.5).
 struct Templates {
@@ -145,15 +148,11 @@ TEST(Cgmm, ParseAndBadOptions) {
   EXPECT_EQ(ParseCgmmUpdate(ToString(CgmmUpdate::kRecursiveEm)), CgmmUpdate::kRecursiveEm);
   EXPECT_EQ(ParseCgmmUpdate("bin-em"), CgmmUpdate::kBinRecursiveEm);
   EXPECT_EQ(ParseCgmmUpdate("eg"), CgmmUpdate::kExponentiatedGradient);
-  testing::ExpectErrorContaining<InputError>([] { ParseCgmmUpdate("vem"); },
-                                             {"'vem'", "eg, recursive-em, bin-em"});
-  try {
-    CgmmOptions{.variance = -0.1}.Validate();
-    FAIL() << "expected ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("CgmmOptions::variance = -0.1; violated: "),
-              std::string::npos);
-  }
+  ExpectErrorContaining<InputError>([] { ParseCgmmUpdate("vem"); },
+                                    {"unknown CGMM update 'vem'", "(known: eg, recursive-em, bin-em)"});
+  ExpectErrorContaining<ConfigError>(
+      [] { CgmmOptions{.variance = -0.1}.Validate(); },
+      {"CgmmOptions::variance = -0.1", "violated: std::isfinite(variance) && variance > 0"});
 }
 
 }  // namespace

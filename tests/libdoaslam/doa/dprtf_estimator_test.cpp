@@ -12,10 +12,13 @@
 #include "doaslam/audio/stft.hpp"
 #include "doaslam/doa/candidate_grid.hpp"
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 #include "support/free_field_synth.hpp"
 
 namespace doaslam {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 constexpr double kFs = 16000.0;
 
@@ -155,16 +158,13 @@ TEST(DprtfEstimator, WarmUpAndSilenceGiveNoFeatures) {
 }
 
 TEST(DprtfEstimator, RejectsBadOptions) {
-  try {
-    DprtfEstimator(7, 63, {.lambda = 1.5});
-    FAIL() << "expected ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("DprtfOptions::lambda = 1.5; violated"),
-              std::string::npos);
-  }
-  EXPECT_THROW(DprtfEstimator(1, 63, {}), InputError);
-  EXPECT_THROW(DprtfEstimator(7, 63, {.speech_threshold = 2.0, .noise_threshold = 2.5}),
-               ConfigError);
+  ExpectErrorContaining<ConfigError>([] { DprtfEstimator(7, 63, {.lambda = 1.5}); },
+                                     {"DprtfOptions::lambda = 1.5", "violated: lambda > 0 && lambda <= 1"});
+  ExpectErrorContaining<InputError>([] { DprtfEstimator(1, 63, {}); },
+                                    {"DprtfEstimator: 1 microphone(s); at least 2 are needed"});
+  ExpectErrorContaining<ConfigError>(
+      [] { DprtfEstimator(7, 63, {.speech_threshold = 2.0, .noise_threshold = 2.5}); },
+      {"DprtfOptions::speech_threshold = 2", "violated: speech_threshold >= noise_threshold"});
 }
 
 }  // namespace

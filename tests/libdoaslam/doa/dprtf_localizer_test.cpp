@@ -14,11 +14,13 @@
 #include "doaslam/error.hpp"
 #include "support/alloc_counter.hpp"
 #include "support/doa_scoring.hpp"
+#include "support/expect_error.hpp"
 #include "support/free_field_synth.hpp"
 
 namespace doaslam {
 namespace {
 
+using doaslam::testing::ExpectErrorContaining;
 using test::Deg;
 
 constexpr double kFs = 16000.0;
@@ -260,13 +262,9 @@ TEST(DprtfLocalizer, LongStreamStaysFiniteWithoutAllocation) {
 
 TEST(DprtfLocalizer, RejectsWrongChannelCount) {
   DprtfLocalizer localizer(AzureKinectArray(), {}, {}, {}, {}, {});
-  try {
-    localizer.Process(Eigen::MatrixXf::Zero(4, 256));
-    FAIL() << "expected InputError";
-  } catch (const InputError &e) {
-    EXPECT_NE(std::string(e.what()).find("4 channels pushed, the array has 7"),
-              std::string::npos);
-  }
+  ExpectErrorContaining<InputError>(
+      [&] { localizer.Process(Eigen::MatrixXf::Zero(4, 256)); },
+      {"DoaLocalizer: 4 channels pushed, the array has 7 microphones"});
 }
 
 } // namespace

@@ -9,9 +9,12 @@
 
 #include "doaslam/doa/candidate_grid.hpp"
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
@@ -93,12 +96,8 @@ TEST(PickPeaks, MaxPeaksRaisesThreshold) {
   // a tie with the (max_peaks + 1)-th maximum is not strictly above it: both go
   PickPeaks(w, grid, {.min_weight = 0.04, .max_peaks = 1}, peaks);
   EXPECT_TRUE(peaks.empty());
-  try {
-    PeakOptions{.max_peaks = 0}.Validate();
-    FAIL() << "expected ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("PeakOptions::max_peaks = 0"), std::string::npos);
-  }
+  ExpectErrorContaining<ConfigError>([] { PeakOptions{.max_peaks = 0}.Validate(); },
+                                     {"PeakOptions::max_peaks = 0", "violated: max_peaks >= 1"});
 }
 
 }  // namespace

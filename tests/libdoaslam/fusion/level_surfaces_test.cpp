@@ -9,10 +9,12 @@
 
 #include "doaslam/error.hpp"
 #include "support/box_scene.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam {
 namespace {
 
+using doaslam::testing::ExpectErrorContaining;
 using test::BoxScene;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -67,7 +69,8 @@ TEST(EstimateFloor, NoFloorWithoutLevelPixelsOrWithPointsBelowIt) {
   depth.rowRange(240, 400).setTo(1.4f);
   EXPECT_FALSE(FloorOf(depth).has_value());
   const PinholeCamera cam = BoxScene::Camera();
-  EXPECT_THROW(EstimateFloor(depth, cam, {.iterations = 0}), ConfigError);
+  ExpectErrorContaining<ConfigError>([&] { EstimateFloor(depth, cam, {.iterations = 0}); },
+                                     {"FloorOptions::iterations = 0", "violated: iterations >= 1"});
 }
 
 TEST(FloorPlane, HeightMapIsTheHeightOfEachPixelsPoint) {

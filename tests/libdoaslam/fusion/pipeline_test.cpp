@@ -6,15 +6,19 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include "doaslam/audio/array_geometry.hpp"
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 #include "support/free_field_synth.hpp"
 #include "support/temp_dir.hpp"
 #include "support/textured_room.hpp"
 
 namespace doaslam {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 const PinholeCamera kCam;  // 640x480, f = 525 px
 constexpr int kFrames = 45;           // 1.5 s at 30 Hz
@@ -133,8 +137,9 @@ TEST(FusionPipeline, DoaMethodsStartTheOdometryAfterTheLocalisersWarmUp) {
   options.doa_warmup_s = 0.0;
   EXPECT_EQ(FirstPose(RunMethod("doaslam", options, true, true, 3)), 0u);
   options.doa_warmup_s = -0.1;
-  testing::ExpectErrorContaining<ConfigError>([&] { RunMethod("doaslam", options); },
-                                             {"PipelineOptions::doa_warmup_s", "-0.1"});
+  ExpectErrorContaining<ConfigError>(
+      [&] { RunMethod("doaslam", options); },
+      {"PipelineOptions::doa_warmup_s = -0.1", "violated: doa_warmup_s >= 0 && doa_warmup_s <= 60"});
 }
 
 TEST(FusionPipeline, FixedZonesHaveTheConfiguredWidth) {
@@ -144,9 +149,19 @@ TEST(FusionPipeline, FixedZonesHaveTheConfiguredWidth) {
   const cv::Mat& mask = run.frames.back().mask;
   const int lo = static_cast<int>(std::floor(kCam.cx - kCam.fx * std::tan(test::Deg(kSourceDeg + 5.0))));
   const int hi = static_cast<int>(std::ceil(kCam.cx - kCam.fx * std::tan(test::Deg(kSourceDeg - 5.0))));
-  // the one zone at the peak (within one 5 deg grid step of the source) spans 10 deg of columns
+  // the one zone at the peak spans 10 deg of columns
   const int width = cv::countNonZero(mask.row(0));
   EXPECT_NEAR(width, hi - lo + 1, 8);
+  // and lies where the source is: the source sits on a grid azimuth, so only the sub-grid
+  // refinement of the peak on a noisy map and the rounding of the band edges move the band; 3 px
+  // is about 0.3 deg here (10-11 px per deg), while a peak one grid step off moves it ~50 px
+  cv::Mat columns;
+  cv::findNonZero(mask.row(0), columns);
+  ASSERT_FALSE(columns.empty());
+  const cv::Rect span = cv::boundingRect(columns);
+  EXPECT_EQ(span.width, width) << "one contiguous band";
+  EXPECT_NEAR(span.x, lo, 3);
+  EXPECT_NEAR(span.x + span.width - 1, hi, 3);
 }
 
 TEST(FusionPipeline, PlainVoAndOracleMasks) {
@@ -159,14 +174,13 @@ TEST(FusionPipeline, PlainVoAndOracleMasks) {
 }
 
 TEST(FusionPipeline, MissingInputsAreClearErrors) {
-  try {
-    RunMethod("doaslam", {}, /*with_audio=*/false);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("needs audio"), std::string::npos);
-  }
-  EXPECT_THROW(RunMethod("vo+oracle", {}, false, /*with_oracle=*/false), InputError);
-  EXPECT_THROW(FusionPipeline(ParseMethod("doaslam"), kCam, AzureKinectCamFromArray(), std::nullopt), InputError);
+  ExpectErrorContaining<InputError>([] { RunMethod("doaslam", {}, /*with_audio=*/false); },
+                                    {"method 'doaslam' needs audio, and the sequence has none"});
+  ExpectErrorContaining<InputError>([] { RunMethod("vo+oracle", {}, false, /*with_oracle=*/false); },
+                                    {"vo+oracle needs a ground-truth mask for every image"});
+  ExpectErrorContaining<InputError>(
+      [] { FusionPipeline(ParseMethod("doaslam"), kCam, AzureKinectCamFromArray(), std::nullopt); },
+      {"method 'doaslam' needs a microphone array in the calibration"});
 }
 
 // Replaying at sensor rate cannot finish before the images' time span has passed.

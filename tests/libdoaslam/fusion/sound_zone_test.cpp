@@ -10,21 +10,19 @@
 #include "doaslam/audio/array_geometry.hpp"
 #include "doaslam/error.hpp"
 #include "doaslam/fusion/doa_time_association.hpp"
+#include "support/doa_frames.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam {
 namespace {
 
+using doaslam::testing::AzimuthGrid;
+using doaslam::testing::ExpectErrorContaining;
+
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// the 72 x 5 deg grid of the DOA methods: theta_i = -180 + 5 (i + 1) deg
-Eigen::VectorXd Grid() {
-  Eigen::VectorXd az(72);
-  for (int i = 0; i < 72; ++i) az(i) = (-180.0 + 5.0 * (i + 1)) * kDeg;
-  return az;
-}
-
 TEST(ZonesFromWeights, GrowsWhileDecreasingAndAboveFraction) {
-  const Eigen::VectorXd az = Grid();
+  const Eigen::VectorXd az = AzimuthGrid();
   Eigen::VectorXf w = Eigen::VectorXf::Constant(72, 0.001f);
   const int p = 41;  // 30 deg
   // right side (higher azimuth): 1.0, 0.6, 0.3, 0.15 (below 0.2), ...
@@ -46,7 +44,7 @@ TEST(ZonesFromWeights, GrowsWhileDecreasingAndAboveFraction) {
 }
 
 TEST(ZonesFromWeights, CapAndWrapAround) {
-  const Eigen::VectorXd az = Grid();
+  const Eigen::VectorXd az = AzimuthGrid();
   Eigen::VectorXf w = Eigen::VectorXf::Constant(72, 0.0f);
   // a broad peak at 180 deg (index 71) decreasing slowly on both sides, across the wrap
   for (int k = 0; k < 20; ++k) {
@@ -56,8 +54,11 @@ TEST(ZonesFromWeights, CapAndWrapAround) {
   const auto zones = ZonesFromWeights(az, w, {std::numbers::pi}, {.max_half_width_deg = 30.0});
   EXPECT_NEAR(zones[0].high_rad / kDeg, 210.0, 1e-9);  // capped at 30 deg, past the wrap
   EXPECT_NEAR(zones[0].low_rad / kDeg, 150.0, 1e-9);
-  EXPECT_THROW(ZonesFromWeights(az, Eigen::VectorXf(3), {0.0}, {}), InputError);
-  EXPECT_THROW(ZonesFromWeights(az, w, {0.0}, {.keep_fraction = 0.0}), ConfigError);
+  ExpectErrorContaining<InputError>([&] { ZonesFromWeights(az, Eigen::VectorXf(3), {0.0}, {}); },
+                                    {"ZonesFromWeights: 3 weights for 72 candidate azimuths"});
+  ExpectErrorContaining<ConfigError>(
+      [&] { ZonesFromWeights(az, w, {0.0}, {.keep_fraction = 0.0}); },
+      {"SoundZoneOptions::keep_fraction = 0", "violated: keep_fraction > 0 && keep_fraction <= 1"});
 }
 
 TEST(ZoneMask, BandsCoverTheProjectedColumnsOverTheFullHeight) {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -13,29 +15,22 @@
 #include "doaslam/error.hpp"
 #include "doaslam/fusion/zone_masker.hpp"
 #include "support/box_scene.hpp"
+#include "support/doa_frames.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 const PinholeCamera kCam = test::BoxScene::Camera();
+using doaslam::testing::AzimuthGrid;
+using doaslam::testing::ExpectErrorContaining;
+using doaslam::testing::PeakAt;
 using test::BoxScene;
-
-Eigen::VectorXd Grid() {
-  Eigen::VectorXd az(72);
-  for (int i = 0; i < 72; ++i) az(i) = (-180.0 + 5.0 * (i + 1)) * kDeg;
-  return az;
-}
 
 SoundZone ZoneAround(double azimuth_rad, double half_width_deg = 10.0) {
   return {.center_rad = azimuth_rad, .low_rad = azimuth_rad - half_width_deg * kDeg,
           .high_rad = azimuth_rad + half_width_deg * kDeg};
-}
-
-DoaFrame PeakAt(double azimuth_rad) {
-  DoaFrame f{.weights = Eigen::VectorXf::Constant(72, 0.001f)};
-  f.peaks.push_back({azimuth_rad, 1.0});
-  return f;
 }
 
 // The floor at the bottom of the image (about 1.3 m away) is nearer than the box (2 m) standing on
@@ -80,7 +75,7 @@ TEST(FindSourceSurface, ARobotSeenOnlyFromAboveIsFoundOnItsTop) {
 
   ZoneMaskerOptions options{.zones = {.adaptive = false, .min_half_width_deg = 10.0}, .depth_refined = true};
   const DoaFrame frame = PeakAt(0.0);
-  const cv::Mat mask = ZoneMasker(projector, Grid(), options).Compute({&frame}, depth).mask;
+  const cv::Mat mask = ZoneMasker(projector, AzimuthGrid(), options).Compute({&frame}, depth).mask;
   const cv::Mat top = cv::abs(floor->HeightMap(depth, kCam) - scene.box_height_m) < 0.02;
   ASSERT_GT(cv::countNonZero(top), 20000);
   EXPECT_GE(cv::countNonZero(mask & top), 0.9 * cv::countNonZero(top));
@@ -94,8 +89,12 @@ TEST(FindSourceSurface, NothingWithoutDepthOrBehindTheCamera) {
   const AzimuthProjector projector(kCam, AzureKinectCamFromArray());
   EXPECT_FALSE(FindSourceSurface(cv::Mat(480, 640, CV_32F, cv::Scalar(0.0f)), projector, ZoneAround(0.0)).has_value());
   EXPECT_FALSE(FindSourceSurface(BoxScene{}.Render(), projector, ZoneAround(150.0 * kDeg)).has_value());
-  EXPECT_THROW(FindSourceSurface(cv::Mat(240, 320, CV_32F, cv::Scalar(1.0f)), projector, ZoneAround(0.0)), InputError);
-  EXPECT_THROW(FindSourceSurface(BoxScene{}.Render(), projector, ZoneAround(0.0), {.min_surface_px = 0}), ConfigError);
+  ExpectErrorContaining<InputError>(
+      [&] { FindSourceSurface(cv::Mat(240, 320, CV_32F, cv::Scalar(1.0f)), projector, ZoneAround(0.0)); },
+      {"FindSourceSurface: depth must be CV_32F metres of 640x480", "got 320x240"});
+  ExpectErrorContaining<ConfigError>(
+      [&] { FindSourceSurface(BoxScene{}.Render(), projector, ZoneAround(0.0), {.min_surface_px = 0}); },
+      {"SourceSurfaceOptions::min_surface_px = 0", "violated: min_surface_px >= 1"});
 }
 
 // A robot entering the view from the left: the DOA points at its centre, 45 deg left and outside
@@ -130,7 +129,7 @@ TEST(ZoneMasker, RangeAwareZoneSpansTheProjectedBox) {
     Eigen::Isometry3d cam_from_array = AzureKinectCamFromArray();
     cam_from_array.translation().setZero();  // the array at the camera's centre: one azimuth for both
     const AzimuthProjector projector(kCam, cam_from_array);
-    const ZoneMasker masker(projector, Grid(),
+    const ZoneMasker masker(projector, AzimuthGrid(),
                             {.zones = {.adaptive = false, .min_half_width_deg = 5.0},
                              .source_radius_m = scene.box_half_width_m});
     const DoaFrame frame = PeakAt(std::atan2(-c.x_m, c.depth_m));  // array y is left = -x_cam
@@ -163,7 +162,7 @@ TEST(ZoneMasker, RobotHeardJustOutsideTheViewIsMaskedAtTheBorder) {
   const DoaFrame frame = PeakAt(-42.0 * kDeg);  // array y is left = -x_cam
   ASSERT_FALSE(ZoneColumns(ZoneAround(-42.0 * kDeg, 8.0), projector).has_value())
       << "the zone itself must lie outside the view";
-  const cv::Mat mask = ZoneMasker(projector, Grid(), options).Compute({&frame}, scene.Render()).mask;
+  const cv::Mat mask = ZoneMasker(projector, AzimuthGrid(), options).Compute({&frame}, scene.Render()).mask;
   const int box_first = static_cast<int>(std::ceil(kCam.cx + kCam.fx * (x_m - scene.box_half_width_m) / depth_m));
   const cv::Mat box_columns = mask.row(420).colRange(box_first, kCam.width);  // a row of the face
   EXPECT_GE(cv::countNonZero(box_columns), 0.8 * box_columns.cols);
@@ -174,7 +173,7 @@ TEST(ZoneMasker, RobotHeardJustOutsideTheViewIsMaskedAtTheBorder) {
 // centres until they cover max_band_fraction of the columns, and every source keeps its centre.
 TEST(ZoneMasker, FullHeightBandsLeaveBackgroundToTrack) {
   const AzimuthProjector projector(kCam, AzureKinectCamFromArray());
-  const ZoneMasker masker(projector, Grid(),
+  const ZoneMasker masker(projector, AzimuthGrid(),
                           {.zones = {.adaptive = false, .min_half_width_deg = 8.0}, .max_band_fraction = 0.5});
   std::vector<DoaFrame> frames;
   for (double deg : {-30.0, -15.0, 0.0, 15.0, 30.0}) frames.push_back(PeakAt(deg * kDeg));
@@ -193,15 +192,14 @@ TEST(ZoneMasker, FullHeightBandsLeaveBackgroundToTrack) {
 
 // Depth of another size or type than the camera's is refused with the rule in the message.
 TEST(ZoneMasker, RejectsDepthOfAnotherSizeOrType) {
-  const ZoneMasker masker(AzimuthProjector(kCam, AzureKinectCamFromArray()), Grid(), {});
+  const ZoneMasker masker(AzimuthProjector(kCam, AzureKinectCamFromArray()), AzimuthGrid(), {});
   const DoaFrame frame = PeakAt(0.0);
-  for (const cv::Mat& depth : {cv::Mat(240, 320, CV_32F, cv::Scalar(1.0f)), cv::Mat(480, 640, CV_16U, cv::Scalar(1000))}) {
-    try {
-      masker.Compute({&frame}, depth);
-      FAIL() << "accepted " << depth.cols << "x" << depth.rows;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("CV_32F of the camera size 640x480"), std::string::npos) << e.what();
-    }
+  const std::pair<cv::Mat, std::string> cases[] = {
+      {cv::Mat(240, 320, CV_32F, cv::Scalar(1.0f)), "got 320x240"},
+      {cv::Mat(480, 640, CV_16U, cv::Scalar(1000)), "got 640x480 of another type"}};
+  for (const auto& c : cases) {
+    ExpectErrorContaining<InputError>([&] { masker.Compute({&frame}, c.first); },
+                                      {"ZoneMasker: depth must be CV_32F metres of 640x480", c.second});
   }
 }
 

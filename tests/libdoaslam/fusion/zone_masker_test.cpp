@@ -10,26 +10,18 @@
 #include "doaslam/audio/array_geometry.hpp"
 #include "doaslam/error.hpp"
 #include "doaslam/fusion/method.hpp"
+#include "support/doa_frames.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam {
 namespace {
 
+using doaslam::testing::AzimuthGrid;
+using doaslam::testing::ExpectErrorContaining;
+using doaslam::testing::PeakAt;
+
 constexpr double kDeg = std::numbers::pi / 180.0;
 const PinholeCamera kCam{.width = 320, .height = 240, .fx = 250.0, .fy = 250.0, .cx = 159.5, .cy = 119.5};
-
-Eigen::VectorXd Grid() {
-  Eigen::VectorXd az(72);
-  for (int i = 0; i < 72; ++i) az(i) = (-180.0 + 5.0 * (i + 1)) * kDeg;
-  return az;
-}
-
-DoaFrame PeakAt(double deg) {
-  DoaFrame f{.weights = Eigen::VectorXf::Constant(72, 0.001f)};
-  const int i = static_cast<int>(std::lround((deg + 180.0) / 5.0)) - 1;
-  f.weights(i) = 1.0f;
-  f.peaks.push_back({deg * kDeg, 1.0});
-  return f;
-}
 
 TEST(MethodSpec, NamesRoundTripAndBadNamesAreExplained) {
   for (const auto& spec : DefaultMethods()) EXPECT_EQ(ParseMethod(spec.Name()), spec) << spec.Name();
@@ -37,21 +29,19 @@ TEST(MethodSpec, NamesRoundTripAndBadNamesAreExplained) {
   EXPECT_EQ(ParseMethod("doaslam").mask, MaskSource::kAdaptiveZones);
   EXPECT_TRUE(ParseMethod("doaslam+depth").UsesDoa());
   EXPECT_FALSE(ParseMethod("vo+oracle").UsesDoa());
-  try {
-    ParseMethod("orbslam");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown method 'orbslam'"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("doaslam+depth"), std::string::npos);
-  }
-  EXPECT_THROW(ParseMethod("vo:music"), InputError);
-  EXPECT_THROW(ParseMethod("vo+doa:beamformer"), InputError);
+  ExpectErrorContaining<InputError>([] { ParseMethod("orbslam"); },
+                                    {"unknown method 'orbslam'", "doaslam+depth"});
+  ExpectErrorContaining<InputError>([] { ParseMethod("vo:music"); },
+                                    {"method 'vo:music'", "'vo' uses no DOA localiser"});
+  ExpectErrorContaining<InputError>(
+      [] { ParseMethod("vo+doa:beamformer"); },
+      {"method 'vo+doa:beamformer': unknown DOA localiser 'beamformer'", "srp-phat"});
 }
 
 TEST(ZoneMasker, UnionOfTheZonesOfAllFrames) {
-  const ZoneMasker masker(AzimuthProjector(kCam, AzureKinectCamFromArray()), Grid(),
+  const ZoneMasker masker(AzimuthProjector(kCam, AzureKinectCamFromArray()), AzimuthGrid(),
                           {.zones = {.adaptive = false, .min_half_width_deg = 5.0}});
-  const DoaFrame left = PeakAt(20.0), right = PeakAt(-20.0);
+  const DoaFrame left = PeakAt(20.0 * kDeg), right = PeakAt(-20.0 * kDeg);
   const cv::Mat mask = masker.Compute({&left, &right}, cv::Mat()).mask;
   // 20 deg left: columns around cx - fx tan(20) = 68.5; 20 deg right: 250.5
   EXPECT_EQ(mask.at<std::uint8_t>(10, 69), 255);
@@ -68,14 +58,14 @@ TEST(ZoneMasker, DepthRefinementKeepsTheSourceSegmentOnly) {
   depth(robot).setTo(2.0f);
   ZoneMaskerOptions options{.zones = {.adaptive = false, .min_half_width_deg = 15.0}, .depth_refined = true};
   options.depth.dilate_px = 0;
-  const ZoneMasker masker(AzimuthProjector(kCam, AzureKinectCamFromArray()), Grid(), options);
-  const DoaFrame frame = PeakAt(20.0);
+  const ZoneMasker masker(AzimuthProjector(kCam, AzureKinectCamFromArray()), AzimuthGrid(), options);
+  const DoaFrame frame = PeakAt(20.0 * kDeg);
   const cv::Mat mask = masker.Compute({&frame}, depth).mask;
   EXPECT_EQ(cv::countNonZero(mask(robot)), robot.area());
   EXPECT_EQ(cv::countNonZero(mask), robot.area());
   // without refinement the whole band, wall included, is masked
   options.depth_refined = false;
-  const cv::Mat band = ZoneMasker(AzimuthProjector(kCam, AzureKinectCamFromArray()), Grid(), options).Compute({&frame}, depth).mask;
+  const cv::Mat band = ZoneMasker(AzimuthProjector(kCam, AzureKinectCamFromArray()), AzimuthGrid(), options).Compute({&frame}, depth).mask;
   EXPECT_GT(cv::countNonZero(band), 3 * robot.area());
   // no depth along the direction: the band is kept
   EXPECT_EQ(cv::countNonZero(masker.Compute({&frame}, cv::Mat(240, 320, CV_32F, cv::Scalar(0.0f))).mask),
@@ -95,9 +85,9 @@ TEST(ZoneMasker, DepthRefinementTakesTheRobotsTopAndTheSidePastTheZone) {
   ZoneMaskerOptions options{.zones = {.adaptive = false, .min_half_width_deg = 15.0}, .depth_refined = true};
   options.depth.dilate_px = 0;
   // band: columns 0-156, azimuth 20 +- atan(0.35 m / 1 m) = 0.7-39.3 deg (range-aware)
-  const DoaFrame frame = PeakAt(20.0);
+  const DoaFrame frame = PeakAt(20.0 * kDeg);
   const cv::Mat mask =
-      ZoneMasker(AzimuthProjector(kCam, AzureKinectCamFromArray()), Grid(), options).Compute({&frame}, depth).mask;
+      ZoneMasker(AzimuthProjector(kCam, AzureKinectCamFromArray()), AzimuthGrid(), options).Compute({&frame}, depth).mask;
   EXPECT_EQ(cv::countNonZero(mask(face)), face.area());
   EXPECT_EQ(cv::countNonZero(mask(top)), top.area());
   EXPECT_EQ(cv::countNonZero(mask), face.area() + top.area());
@@ -105,7 +95,7 @@ TEST(ZoneMasker, DepthRefinementTakesTheRobotsTopAndTheSidePastTheZone) {
   options.depth.far_extent_m = 0.0;
   options.depth.band_scale = 1.0;
   const cv::Mat tight =
-      ZoneMasker(AzimuthProjector(kCam, AzureKinectCamFromArray()), Grid(), options).Compute({&frame}, depth).mask;
+      ZoneMasker(AzimuthProjector(kCam, AzureKinectCamFromArray()), AzimuthGrid(), options).Compute({&frame}, depth).mask;
   EXPECT_LT(cv::countNonZero(tight(top)), top.area() / 2);
   EXPECT_EQ(cv::countNonZero(tight(cv::Rect(160, 120, 40, 80))), 0);
 }
@@ -122,11 +112,11 @@ TEST(ZoneMasker, DepthRefinementLeavesTheFloorBesideTheRobot) {
   depth(face).setTo(2.0f);
   ZoneMaskerOptions options{.zones = {.adaptive = false, .min_half_width_deg = 15.0}, .depth_refined = true};
   options.depth.dilate_px = 0;
-  const DoaFrame frame = PeakAt(20.0);
+  const DoaFrame frame = PeakAt(20.0 * kDeg);
   const cv::Rect beside(face.x + face.width, 176, 40, 19);  // floor at 1.8-2.7 m right of the robot
   const auto masked = [&](bool drop_floor) {
     options.depth.drop_floor = drop_floor;
-    return ZoneMasker(AzimuthProjector(kCam, AzureKinectCamFromArray()), Grid(), options).Compute({&frame}, depth).mask;
+    return ZoneMasker(AzimuthProjector(kCam, AzureKinectCamFromArray()), AzimuthGrid(), options).Compute({&frame}, depth).mask;
   };
   const cv::Mat with_floor = masked(false), without = masked(true);
   EXPECT_EQ(cv::countNonZero(with_floor(beside)), beside.area());

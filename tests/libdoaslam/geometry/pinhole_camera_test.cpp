@@ -5,9 +5,12 @@
 #include <gtest/gtest.h>
 
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 TEST(PinholeCamera, ProjectsKnownPointsAndInvertsUnproject) {
   const PinholeCamera cam{.fx = 500.0, .fy = 400.0, .cx = 320.0, .cy = 240.0};
@@ -21,12 +24,8 @@ TEST(PinholeCamera, ProjectsKnownPointsAndInvertsUnproject) {
 TEST(PinholeCamera, ValidateNamesFieldAndRule) {
   PinholeCamera cam;
   cam.fx = -1.0;
-  try {
-    cam.Validate();
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "PinholeCamera::fx = -1; violated: std::isfinite(fx) && fx > 0");
-  }
+  ExpectErrorContaining<ConfigError>([&] { cam.Validate(); },
+                                     {"PinholeCamera::fx = -1; violated: std::isfinite(fx) && fx > 0"});
 }
 
 }  // namespace

@@ -7,9 +7,12 @@
 #include <gtest/gtest.h>
 
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam::vo {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 constexpr double kBf = 40.0;
 
@@ -66,7 +69,9 @@ TEST(LocalBa, OneKeyframeIsLeftAloneAndOptionsAreValidated) {
   map.AddKeyframe(Observe(0, Eigen::Isometry3d::Identity(), {{0.1, 0.2, 2.0}}, cam), cam, {1.0},
                   10.0, 0);
   EXPECT_FALSE(RunLocalBa(map, cam, kBf, {1.0}).ran);
-  EXPECT_THROW(LocalBaOptions{.fixed_keyframes = 0}.Validate(), ConfigError);
+  ExpectErrorContaining<ConfigError>(
+      [] { LocalBaOptions{.fixed_keyframes = 0}.Validate(); },
+      {"LocalBaOptions::fixed_keyframes = 0", "violated: fixed_keyframes >= 1"});
 }
 
 }  // namespace

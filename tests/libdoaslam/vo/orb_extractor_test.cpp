@@ -11,11 +11,14 @@
 #include <gtest/gtest.h>
 
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 #include "doaslam/vo/frame.hpp"
 #include "doaslam/vo/orb_matcher.hpp"
 
 namespace doaslam::vo {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 // deterministic blob texture, 640x480
 cv::Mat TestImage(int seed) {
@@ -96,8 +99,12 @@ TEST(OrbExtractor, DeterministicAndValidated) {
   const OrbFeatures f2 = extractor.Extract(TestImage(4));
   ASSERT_EQ(f1.keypoints.size(), f2.keypoints.size());
   EXPECT_EQ(cv::norm(f1.descriptors, f2.descriptors, cv::NORM_HAMMING), 0.0);
-  EXPECT_THROW(OrbExtractor(OrbOptions{.num_levels = 0}), ConfigError);
-  EXPECT_THROW(extractor.Extract(cv::Mat(480, 640, CV_8UC3)), InputError);
+  ExpectErrorContaining<ConfigError>(
+      [] { OrbExtractor(OrbOptions{.num_levels = 0}); },
+      {"OrbOptions::num_levels = 0", "violated: num_levels >= 1 && num_levels <= 16"});
+  ExpectErrorContaining<InputError>(
+      [&] { extractor.Extract(cv::Mat(480, 640, CV_8UC3)); },
+      {"OrbExtractor::Extract: the image must be a non-empty CV_8UC1 image"});
 }
 
 }  // namespace

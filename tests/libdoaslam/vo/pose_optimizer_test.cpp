@@ -7,9 +7,12 @@
 #include <gtest/gtest.h>
 
 #include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
 
 namespace doaslam::vo {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 constexpr double kBf = 40.0;
 
@@ -75,12 +78,8 @@ TEST(PoseOptimizer, TooFewObservationsReturnTheInitialPose) {
 }
 
 TEST(PoseOptimizer, InvalidOptionsNameTheField) {
-  try {
-    PoseOptimizerOptions{.rounds = 0}.Validate();
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("PoseOptimizerOptions::rounds"), std::string::npos);
-  }
+  ExpectErrorContaining<ConfigError>([] { PoseOptimizerOptions{.rounds = 0}.Validate(); },
+                                     {"PoseOptimizerOptions::rounds = 0", "violated: rounds >= 1"});
 }
 
 }  // namespace

@@ -55,9 +55,11 @@ class Sequence {
   const std::vector<StampedPath>& DepthList() const { return depth_; }
   const std::vector<RgbdFrame>& Frames() const { return frames_; }
 
+  /// The loaders throw InputError naming the file when it does not decode as its kind or its
+  /// size is not the calibration's (Open checks only the first image of each list).
   cv::Mat LoadRgb(std::size_t frame) const;      // CV_8UC3, BGR
   cv::Mat LoadDepth_m(std::size_t frame) const;  // CV_32F metres, 0 = no data
-  /// Instance mask of the colour image nearest in time (|dt| < 1 ms), or empty when none.
+  /// Instance mask (CV_16U ids) of the colour image nearest in time (|dt| < 1 ms), or empty when none.
   cv::Mat LoadMaskNear(double t_s) const;
 
   const std::optional<Trajectory>& GroundTruth() const { return groundtruth_; }

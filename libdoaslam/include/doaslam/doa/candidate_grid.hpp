@@ -29,6 +29,10 @@ struct CandidateGrid {
   int NearestIndex(double azimuth_rad) const;
 };
 
+/// Index of the azimuth of `azimuth_rad` (any circular set of candidates) nearest to `target_rad`
+/// on the circle; 0 for an empty set.
+int NearestAzimuthIndex(const Eigen::VectorXd& azimuth_rad, double target_rad);
+
 /// Builds the grid; validates the geometry (ConfigError for fewer than 2 mics and similar).
 CandidateGrid MakeCandidateGrid(const ArrayGeometry& array, const CandidateGridOptions& options);
 

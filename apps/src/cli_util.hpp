@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) doaslam authors
+// Small helpers the subcommands share.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "doaslam/dataset/scenario.hpp"
+#include "doaslam/sim/sequence_generator.hpp"
+
+namespace doaslam::apps {
+
+/// printf-style formatting of one number, for terminal output.
+std::string Fmt(const char* format, double value);
+
+/// Worker threads when the user gives none: every core the machine reports, at least 1.
+int DefaultThreads();
+
+/// Median of the differences of consecutive timestamps; 0 with fewer than two.
+double MedianInterval_s(const std::vector<double>& t_s);
+
+/// Renders `scenario` into `dir` with a progress bar on the terminal (the bar's line ends before
+/// this returns).
+void GenerateWithProgress(const dataset::Scenario& scenario, const std::filesystem::path& dir,
+                          sim::GenerateOptions options);
+
+}  // namespace doaslam::apps
