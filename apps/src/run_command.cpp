@@ -62,7 +62,7 @@ void PrintSummary(const RunOutput& out, const RunRequest& request) {
     std::printf("zones: sounding robots' half-width %.2f m (%s)\n", out.source_radius->radius_m,
                 out.source_radius->origin.c_str());
   }
-  if (t.dropped > 0) std::printf("realtime: %zu of %zu images dropped\n", t.dropped, t.images);
+  if (request.pipeline.realtime) std::printf("realtime: %zu of %zu images dropped\n", t.dropped, t.images);
   if (out.trajectory.empty()) {
     std::fprintf(stderr, "warning: no image got a pose, the trajectory is empty: the odometry never "
                          "initialised (methods with sound zones start %.1f s after the first audio "

@@ -188,5 +188,20 @@ TEST(RunCli, DoaWeightMapReproducesTheRunOnTheAudio) {
   EXPECT_TRUE(Contains(bad_row.output, broken.string() + ":2: expected 4 numbers, got 3")) << bad_row.output;
 }
 
+// Replayed at sensor rate the run reports its dropped images. Images are due once the audio of
+// their interval has come in, so a machine that keeps up drops none (a few on a loaded one).
+TEST(RunCli, RealtimeReportsDroppedImages) {
+  testing::TempDir dir;
+  const auto seq = dir.Path() / "mo3";
+  ASSERT_EQ(Doaslam("simulate mo3 --duration 3 --width 320 --height 240 -o " + seq.string()).exit_code, 0);
+  const CliRun live = Doaslam("run " + seq.string() + " --method doaslam --realtime -o " +
+                              (dir.Path() / "live.txt").string());
+  ASSERT_EQ(live.exit_code, 0) << live.output;
+  const auto at = live.output.find("realtime: ");
+  ASSERT_NE(at, std::string::npos) << live.output;
+  EXPECT_TRUE(Contains(live.output.substr(at), " of 90 images dropped")) << live.output;
+  EXPECT_LE(std::stoi(live.output.substr(at + 10)), 9) << live.output;
+}
+
 }  // namespace
 }  // namespace doaslam

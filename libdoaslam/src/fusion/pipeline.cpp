@@ -113,6 +113,10 @@ PipelineTimings FusionPipeline::Execute(const AudioSignal* audio, double audio_s
   const double origin_s = uses_doa && have_image ? std::min(audio_start_s, input.t_s)
                           : have_image           ? input.t_s
                                                  : audio_start_s;
+  // the audio of an image's interval ends half an interval after its timestamp, and reaches the
+  // localiser one chunk later (live audio comes in chunks); precomputed DOA is there at once
+  const double audio_latency_s =
+      uses_doa && !doa_frames ? 0.5 * image_interval_s + options_.audio_chunk_samples / audio->sample_rate_hz : 0.0;
   PipelineTimings timings;
   const auto start = Clock::now();
 
@@ -176,8 +180,9 @@ PipelineTimings FusionPipeline::Execute(const AudioSignal* audio, double audio_s
       ++timings.images;
       PipelineFrame out;
       if (options_.realtime) {
-        // an image is due at its timestamp; one that is already an interval late is dropped
-        const double due_s = input.t_s - origin_s;
+        // an image is due once the audio of its interval has arrived (audio_latency_s after its
+        // timestamp); one the vision thread reaches an interval later than that is dropped
+        const double due_s = input.t_s - origin_s + audio_latency_s;
         const double now_s = Seconds(Clock::now() - start);
         if (now_s > due_s + image_interval_s) {
           ++timings.dropped;

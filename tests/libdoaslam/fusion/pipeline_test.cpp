@@ -4,6 +4,9 @@
 #include "doaslam/fusion/pipeline.hpp"
 
 #include <cmath>
+#include <thread>
+#include <limits>
+#include <chrono>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -181,6 +184,90 @@ TEST(FusionPipeline, MissingInputsAreClearErrors) {
   ExpectErrorContaining<InputError>(
       [] { FusionPipeline(ParseMethod("doaslam"), kCam, AzureKinectCamFromArray(), std::nullopt); },
       {"method 'doaslam' needs a microphone array in the calibration"});
+}
+
+// Bad odometry options are a ConfigError when the pipeline is built, before any thread runs.
+TEST(FusionPipeline, BadOdometryOptionsFailBeforeTheRun) {
+  PipelineOptions options;
+  options.odometry.min_pose_inliers = 2;
+  ExpectErrorContaining<ConfigError>(
+      [&] { FusionPipeline(ParseMethod("doaslam"), kCam, AzureKinectCamFromArray(), AzureKinectArray(), options); },
+      {"RgbdOdometryOptions::min_pose_inliers = 2"});
+}
+
+// A localiser error part-way through the recording ends the run with that error once the frames
+// before it are used up, not after the remaining images ran without zones.
+TEST(FusionPipeline, AnAudioErrorStopsTheRun) {
+  AudioSignal audio = Data().audio;
+  audio.samples(3, static_cast<Eigen::Index>(0.6 * kFs)) = std::numeric_limits<float>::quiet_NaN();
+  FusionPipeline pipeline(ParseMethod("doaslam"), kCam, AzureKinectCamFromArray(), AzureKinectArray());
+  int next = 0;
+  std::size_t images_done = 0;
+  ExpectErrorContaining<InputError>(
+      [&] {
+        pipeline.Run(
+            &audio, 0.0, 1.0 / 30.0,
+            [&](RgbdInput& in) {
+              if (next >= kFrames) return false;
+              in.t_s = next / 30.0;
+              in.image = Data().images[static_cast<std::size_t>(next)].gray;
+              in.depth_m = Data().images[static_cast<std::size_t>(next)].depth_m;
+              ++next;
+              return true;
+            },
+            [&](const RgbdInput&, const PipelineFrame&) { ++images_done; });
+      },
+      {"DoaLocalizer: non-finite audio sample"});
+  // the audio up to the chunk holding the bad sample (1024 samples = 64 ms) covers the images
+  // to about 0.6 s: 18 of the 45
+  EXPECT_LE(images_done, 20u);
+}
+
+// A dropped image reports its own timestamp with the last pose, and no odometry statistics.
+TEST(FusionPipeline, RealtimeDropsAnImageTheVisionThreadIsLateFor) {
+  PipelineOptions options;
+  options.realtime = true;
+  FusionPipeline pipeline(ParseMethod("vo"), kCam, AzureKinectCamFromArray(), AzureKinectArray(), options);
+  int next = 0;
+  std::vector<std::pair<double, PipelineFrame>> frames;
+  const PipelineTimings timings = pipeline.Run(
+      nullptr, 0.0, 1.0 / 30.0,
+      [&](RgbdInput& in) {
+        if (next >= 15) return false;
+        // decoding image 5 stalls for 0.2 s: it and those due before the stall ends are late
+        if (next == 5) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        in.t_s = next / 30.0;
+        in.image = Data().images[static_cast<std::size_t>(next)].gray;
+        in.depth_m = Data().images[static_cast<std::size_t>(next)].depth_m;
+        ++next;
+        return true;
+      },
+      [&](const RgbdInput& in, const PipelineFrame& f) { frames.emplace_back(in.t_s, f); });
+  ASSERT_EQ(frames.size(), 15u);
+  EXPECT_GE(timings.dropped, 1u);
+  std::size_t dropped = 0;
+  for (std::size_t k = 1; k < frames.size(); ++k) {
+    const auto& [t_s, f] = frames[k];
+    EXPECT_EQ(f.odometry.t_s, t_s);
+    if (!f.dropped) continue;
+    ++dropped;
+    EXPECT_GE(k, 5u) << "only images from the stall on are late";
+    EXPECT_EQ(f.odometry.stats.total_ms, 0.0);
+    EXPECT_TRUE(f.odometry.inlier_px.empty());
+    EXPECT_TRUE(f.odometry.world_from_cam.isApprox(frames[k - 1].second.odometry.world_from_cam));
+  }
+  EXPECT_EQ(dropped, timings.dropped);
+}
+
+// Audio that starts before the camera is replayed from its own start: the image at t is due when
+// the audio up to t has been heard, not half a second later (every image would then be late).
+TEST(FusionPipeline, RealtimeAudioStartingFirstKeepsImagesOnTime) {
+  PipelineOptions options;
+  options.realtime = true;
+  const MethodRun run = RunMethod("doaslam", options, true, true, /*frames=*/15, /*audio_start_s=*/-0.5);
+  EXPECT_EQ(run.frames.size(), 15u);
+  EXPECT_LE(run.timings.dropped, 2u);  // all but the first were dropped with the clocks apart
+  EXPECT_GE(run.timings.wall_s, 0.5 + 14.0 / 30.0);
 }
 
 // Replaying at sensor rate cannot finish before the images' time span has passed.
