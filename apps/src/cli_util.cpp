@@ -3,7 +3,9 @@
 #include "cli_util.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <thread>
 
 #include "progress_bar.hpp"
@@ -14,6 +16,34 @@ std::string Fmt(const char* format, double value) {
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), format, value);
   return buffer;
+}
+
+namespace {
+
+CLI::Validator Compare(const char* rule, bool (*ok)(double)) {
+  return CLI::Validator(
+      [rule, ok](std::string& text) -> std::string {
+        double value = 0.0;
+        std::size_t used = 0;
+        try {
+          value = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != text.size() || !std::isfinite(value)) return "expected a number, got '" + text + "'";
+        return ok(value) ? std::string() : "must be " + std::string(rule) + ", got " + text;
+      },
+      rule);
+}
+
+}  // namespace
+
+CLI::Validator Positive() {
+  return Compare("> 0", [](double v) { return v > 0.0; });
+}
+
+CLI::Validator NonNegative() {
+  return Compare(">= 0", [](double v) { return v >= 0.0; });
 }
 
 int DefaultThreads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "doaslam/dataset/scenario.hpp"
 #include "doaslam/sim/sequence_generator.hpp"
 
@@ -14,6 +16,11 @@ namespace doaslam::apps {
 
 /// printf-style formatting of one number, for terminal output.
 std::string Fmt(const char* format, double value);
+
+/// CLI11 checks for a number > 0 and >= 0 that say so ("must be > 0, got -1"); CLI11's own
+/// PositiveNumber prints its range up to 1.8e308.
+CLI::Validator Positive();
+CLI::Validator NonNegative();
 
 /// Worker threads when the user gives none: every core the machine reports, at least 1.
 int DefaultThreads();

@@ -92,10 +92,6 @@ Recording LoadRecording(const DoaArgs& args, double rate_hz) {
     if (rec.audio.sample_rate_hz != rate_hz) rec.audio = Resample(rec.audio, rate_hz);
     rec.source = args.wav;
   }
-  if (rec.array.NumMics() < 2) {
-    throw InputError("geometry '" + rec.array.name + "' has " +
-                     std::to_string(rec.array.NumMics()) + " microphone(s); DOA needs at least 2");
-  }
   if (rec.audio.NumChannels() != rec.array.NumMics()) {
     throw InputError("'" + rec.source + "' has " + std::to_string(rec.audio.NumChannels()) +
                      " channels but the geometry '" + rec.array.name + "' has " +

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
 #include "doaslam/dataset/doa_estimates.hpp"
 #include "doaslam/dataset/doa_groundtruth.hpp"
@@ -50,7 +51,7 @@ void AddCommonOptions(CLI::App* cmd, EvalArgs& args) {
   cmd->add_option("GT", args.groundtruth, "Ground-truth TUM trajectory")->required()->check(CLI::ExistingFile);
   cmd->add_option("EST", args.estimate, "Estimated TUM trajectory")->required()->check(CLI::ExistingFile);
   cmd->add_option("--offset", args.offset_s, "seconds added to the estimate's timestamps");
-  cmd->add_option("--scale", args.scale, "factor applied to the estimate's positions")->check(CLI::PositiveNumber);
+  cmd->add_option("--scale", args.scale, "factor applied to the estimate's positions")->check(Positive());
   cmd->add_flag("--json", args.json, "print one JSON object instead of lines");
 }
 
@@ -163,13 +164,13 @@ void RegisterEvalCommand(CLI::App& app) {
   ate->add_option("--align", ate_args->align, "se3 (TUM default), sim3 (monocular) or none")
       ->check(CLI::IsMember({"se3", "sim3", "none"}));
   ate->add_option("--max-diff", ate_args->max_diff_s, "association window in seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   ate->callback([ate_args] { RunAte(*ate_args); });
 
   auto rpe_args = std::make_shared<EvalArgs>();
   auto* rpe = eval_cmd->add_subcommand("rpe", "Relative pose error (TUM evaluate_rpe --fixed_delta)");
   AddCommonOptions(rpe, *rpe_args);
-  rpe->add_option("--delta", rpe_args->delta, "pair spacing")->check(CLI::PositiveNumber);
+  rpe->add_option("--delta", rpe_args->delta, "pair spacing")->check(Positive());
   rpe->add_option("--delta-unit", rpe_args->delta_unit, "s (seconds) or f (frames)")
       ->check(CLI::IsMember({"s", "f"}));
   rpe->callback([rpe_args] { RunRpe(*rpe_args); });

@@ -90,7 +90,7 @@ void RegisterInfoCommand(CLI::App& app) {
   cmd->add_option("SEQ", args->seq, "Sequence folder (doaslam format or plain TUM RGB-D)")->required();
   cmd->add_option("--calibration", args->calibration, "calibration.yaml to use instead of the folder's");
   cmd->add_option("--max-diff", args->max_diff_s, "rgb/depth association window in seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   cmd->callback([args] {
     dataset::SequenceOptions options;
     options.association.max_difference_s = args->max_diff_s;

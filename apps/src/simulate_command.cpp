@@ -102,7 +102,7 @@ void RegisterSimulateCommand(CLI::App& app) {
   cmd->add_option("--height", args->height, "Image height in pixels")->check(CLI::Range(16, 4096));
   cmd->add_flag("--no-audio", args->no_audio, "Skip audio.wav and doa_groundtruth.txt");
   cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   cmd->add_flag("--force", args->force, "Replace an existing output folder");
   cmd->add_flag("--list", args->list, "List the built-in scenarios");
   cmd->callback([args] { RunSimulate(*args); });

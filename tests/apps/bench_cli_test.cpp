@@ -143,7 +143,8 @@ TEST(BenchCli, NeitherOrBothSourcesIsBadUsage) {
 TEST(BenchCli, MissingSequenceFolderExitsWith2AndNamesIt) {
   const CliRun run = Doaslam("bench --seq /nonexistent/doaslam-bench-seq");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_TRUE(Contains(run.output, "/nonexistent/doaslam-bench-seq")) << run.output;
+  EXPECT_TRUE(Contains(run.output, "'/nonexistent/doaslam-bench-seq' is not a sequence folder (it does not exist)"))
+      << run.output;
 }
 
 TEST(BenchCli, UnknownScenarioListsTheBuiltIns) {

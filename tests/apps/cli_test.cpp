@@ -23,17 +23,28 @@ TEST(Cli, VersionAndHelpOnEveryLevel) {
   EXPECT_TRUE(Contains(version.output, "doaslam 0.")) << version.output;
   const CliRun help = Doaslam("--help");
   EXPECT_EQ(help.exit_code, 0);
-  EXPECT_TRUE(Contains(help.output, "info")) << help.output;
-  const CliRun info_help = Doaslam("info --help");
-  EXPECT_EQ(info_help.exit_code, 0);
-  EXPECT_TRUE(Contains(info_help.output, "--calibration")) << info_help.output;
+  // every subcommand is listed, and answers --help with its own usage
+  for (const std::string command : {"info", "leaderboard", "doa", "eval", "rir", "run", "simulate", "bench"}) {
+    EXPECT_TRUE(Contains(help.output, "\n  " + command + " ")) << command << "\n" << help.output;
+    const CliRun sub = Doaslam(command + " --help");
+    EXPECT_EQ(sub.exit_code, 0) << command;
+    EXPECT_TRUE(Contains(sub.output, "Usage: doaslam " + command)) << sub.output;
+  }
+  EXPECT_TRUE(Contains(Doaslam("info --help").output, "--calibration"));
+  EXPECT_TRUE(Contains(Doaslam("eval ate --help").output, "--align"));
 }
 
 TEST(Cli, BadUsageExitsWith2) {
-  EXPECT_EQ(Doaslam("").exit_code, 2);
-  EXPECT_EQ(Doaslam("no-such-command").exit_code, 2);
-  EXPECT_EQ(Doaslam("info").exit_code, 2);
-  EXPECT_EQ(Doaslam("info " + kTumSlice.string() + " --max-diff -1").exit_code, 2);
+  const auto expect_bad = [](const std::string& args, const std::string& message) {
+    const CliRun run = Doaslam(args);
+    EXPECT_EQ(run.exit_code, 2) << args;
+    EXPECT_TRUE(Contains(run.output, message)) << args << "\n" << run.output;
+  };
+  expect_bad("", "A subcommand is required");
+  expect_bad("no-such-command", "A subcommand is required");
+  expect_bad("info", "SEQ is required");
+  expect_bad("info " + kTumSlice.string() + " --max-diff -1", "--max-diff: must be > 0, got -1");
+  expect_bad("info " + kTumSlice.string() + " --max-diff x", "--max-diff: expected a number, got 'x'");
 }
 
 TEST(Cli, InfoSummarisesTheTumSlice) {
@@ -102,7 +113,9 @@ TEST(Cli, EvalRejectsBadInputWithExit2) {
   EXPECT_EQ(no_overlap.exit_code, 2);
   EXPECT_TRUE(Contains(no_overlap.output, "only 0 pose pair(s) match")) << no_overlap.output;
   EXPECT_FALSE(Contains(no_overlap.output, "nan")) << no_overlap.output;
-  EXPECT_EQ(Doaslam("eval ate " + gt.string() + " " + gt.string() + " --align affine").exit_code, 2);
+  const CliRun align = Doaslam("eval ate " + gt.string() + " " + gt.string() + " --align affine");
+  EXPECT_EQ(align.exit_code, 2);
+  EXPECT_TRUE(Contains(align.output, "--align: affine not in {se3,sim3,none}")) << align.output;
 }
 
 TEST(Cli, EvalDoaReportsBothGatesAndRejectsBadFiles) {

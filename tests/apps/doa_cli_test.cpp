@@ -164,6 +164,13 @@ TEST(DoaCli, SequenceUsesAudioStartAndCalibration) {
   const auto rows = Lines(weights);
   ASSERT_GE(rows.size(), 2u);
   EXPECT_NEAR(std::stod(rows[1].substr(0, rows[1].find(','))), 999.9955, 1e-9);  // audio start 999.9875 s + 8 ms
+  // the sequence's calibration gives the array: a --geometry as well is refused, not ignored
+  const CliRun both = Doaslam("doa " + (tmp.Path() / "seq").string() + " --geometry azure-kinect -o " +
+                              (tmp.Path() / "doa2.txt").string());
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_TRUE(Contains(both.output, "--geometry azure-kinect: a sequence's calibration.yaml gives the array"))
+      << both.output;
+  EXPECT_FALSE(std::filesystem::exists(tmp.Path() / "doa2.txt"));
 }
 
 TEST(DoaCli, BadInputExitsWith2AndSaysWhy) {
@@ -179,16 +186,16 @@ TEST(DoaCli, BadInputExitsWith2AndSaysWhy) {
       tmp.Write("mono.yaml", "array:\n  name: mono\n  mic_positions_m:\n    - [0, 0, 0]\n");
   run = Doaslam("doa --wav " + four.string() + " --geometry " + mono.string());
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_TRUE(Contains(run.output, "at least 2")) << run.output;
+  EXPECT_TRUE(Contains(run.output, mono.string() + ":2: array: ArrayGeometry 'mono' has 1 microphone(s); at least 2 are needed")) << run.output;
 
   const auto empty = tmp.Write("empty.wav", "");
   run = Doaslam("doa --wav " + empty.string());
   EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_TRUE(Contains(run.output, "empty.wav")) << run.output;
+  EXPECT_TRUE(Contains(run.output, "cannot read sound file '" + empty.string() + "'")) << run.output;
 
   run = Doaslam("doa --wav " + four.string() + " --bins 0:63");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_TRUE(Contains(run.output, "--bins 0:63")) << run.output;
+  EXPECT_TRUE(Contains(run.output, "--bins 0:63: need 1 <= LO <= HI <= 127 (never DC or Nyquist)")) << run.output;
   run = Doaslam("doa --wav " + four.string() + " --method beamformer");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_TRUE(Contains(run.output, "unknown DOA method 'beamformer'")) << run.output;

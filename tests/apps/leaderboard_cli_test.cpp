@@ -3,6 +3,7 @@
 // simulate -> leaderboard end to end on a small scenario, and the leaderboard's cache.
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -49,13 +50,17 @@ TEST(LeaderboardCli, SimulatedSequenceAllTablesReportAndCache) {
   EXPECT_NE(html.find("<svg"), std::string::npos);
   EXPECT_NE(html.find("DOA weights (dprtf)"), std::string::npos);
 
-  // a second run reuses every cached run: the run folders are not rewritten
-  const auto info = report / "runs" / "mo1" / "doaslam" / "info.json";
-  const auto stamp = std::filesystem::last_write_time(info);
+  // a second run reuses every cached run: no run folder is rewritten, and the scores (speed
+  // included, read from the cache) are the same
+  std::map<std::filesystem::path, std::filesystem::file_time_type> stamps;
+  for (const char* method : {"vo", "doaslam", "vo+oracle"}) {
+    const auto info = report / "runs" / "mo1" / method / "info.json";
+    stamps[info] = std::filesystem::last_write_time(info);
+  }
   const CliRun second = Doaslam(cmd);
   ASSERT_EQ(second.exit_code, 0) << second.output;
-  EXPECT_EQ(std::filesystem::last_write_time(info), stamp);
-  EXPECT_EQ(Read(report / "leaderboard.csv").substr(0, 200), csv.substr(0, 200));
+  for (const auto& [info, stamp] : stamps) EXPECT_EQ(std::filesystem::last_write_time(info), stamp) << info;
+  EXPECT_EQ(Read(report / "leaderboard.csv"), csv);
   EXPECT_NE(Read(report / "report.html").find("DOA weights (dprtf)"), std::string::npos) << "from the cached map";
 
   // the same scenario at another seed: a row of its own, and the median over both seeds
@@ -72,11 +77,32 @@ TEST(LeaderboardCli, SimulatedSequenceAllTablesReportAndCache) {
 
 TEST(LeaderboardCli, BadInputExitsWith2) {
   doaslam::testing::TempDir tmp;
-  EXPECT_EQ(Doaslam("leaderboard " + tmp.Path().string() + " -o " + (tmp.Path() / "r").string()).exit_code, 2);
   const CliRun bad = Doaslam("leaderboard " + kTumSlice.string() + " --methods vo,orbslam -o " +
                              (tmp.Path() / "r").string());
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.output.find("unknown method 'orbslam'"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("--methods: unknown method 'orbslam'"), std::string::npos) << bad.output;
+
+  const auto expect_bad = [&](const std::string& args, const std::string& message) {
+    const CliRun run = Doaslam("leaderboard " + args);
+    EXPECT_EQ(run.exit_code, 2) << args;
+    EXPECT_NE(run.output.find(message), std::string::npos) << run.output;
+  };
+  expect_bad(tmp.Path().string() + " -o " + (tmp.Path() / "r").string(),
+             "is neither a sequence nor a folder of sequences");
+  // vo+doa:dprtf is vo+doa: both would share one run folder
+  expect_bad(kTumSlice.string() + " --methods vo+doa,vo+doa:dprtf -o " + (tmp.Path() / "r").string(),
+             "--methods: 'vo+doa:dprtf' is listed twice (as vo+doa)");
+  std::filesystem::create_directories(tmp.Path() / "a");
+  std::filesystem::create_directories(tmp.Path() / "b");
+  std::filesystem::create_directory_symlink(std::filesystem::absolute(kTumSlice), tmp.Path() / "a" / "s");
+  std::filesystem::create_directory_symlink(std::filesystem::absolute(kTumSlice), tmp.Path() / "b" / "s");
+  expect_bad((tmp.Path() / "a" / "s").string() + " " + (tmp.Path() / "b" / "s").string() + " --methods vo -o " +
+                 (tmp.Path() / "r").string(),
+             "are both named 's': the report needs distinct folder names");
+  const auto file = tmp.Path() / "file";
+  std::ofstream(file) << "x";
+  expect_bad(kTumSlice.string() + " --methods vo -o " + file.string(), "-o " + file.string() + ": exists and is not a folder");
+  EXPECT_FALSE(std::filesystem::exists(tmp.Path() / "r")) << "nothing written for bad input";
 }
 
 }  // namespace

@@ -61,8 +61,9 @@ TEST(RirCli, BadInputNamesParameterWithExitCode2) {
     std::string args;
     std::string expected;
   };
-  for (const Case& c : {Case{"--source 7,2,1 --t60 0.3", "source"},
-                        Case{"--source 1,2,1 --beta 0.5,0.5,1.2,0.5,0.5,0.5", "beta"},
+  for (const Case& c : {Case{"--source 7,2,1 --t60 0.3", "source = (7, 2, 1) m is not strictly inside the room (6, 5, 3) m"},
+                        Case{"--source 1,2,1 --beta 0.5,0.5,1.2,0.5,0.5,0.5", "beta[2] (wall y=0) = 1.2; violated: 0 <= beta < 1"},
+                        Case{"--source 1,2,1 --t60 100000", "--t60 100000 s at --fs 16000 Hz is a response of 1.6e+09 samples"},
                         Case{"--source 1,2,1 --t60 0.01", "t60_s = 0.01"},
                         Case{"--source 1,2,1 --t60 0.3 --fs 0", "fs_hz"},
                         Case{"--source 1,2,1 --t60 0.3 --mic-type figure8", "mic type 'figure8'"},

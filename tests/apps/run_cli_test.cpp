@@ -66,7 +66,7 @@ TEST(RunCli, DoaForAMethodWithoutZonesIsBadUsage) {
 TEST(RunCli, UnknownMethodIsBadUsage) {
   const CliRun run = Doaslam("run " + kTumSlice.string() + " --method orbslam");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_TRUE(Contains(run.output, "--method")) << run.output;
+  EXPECT_TRUE(Contains(run.output, "--method: unknown method 'orbslam' (known: vo, vo+doa, doaslam")) << run.output;
 }
 
 TEST(RunCli, SourceRadiusOutsideItsRangeIsBadInput) {
@@ -80,6 +80,20 @@ TEST(RunCli, SourceRadiusOutsideItsRangeIsBadInput) {
         << run.output;
     EXPECT_FALSE(std::filesystem::exists(traj));
   }
+}
+
+TEST(RunCli, BadAssociationOrMaskFolderIsBadUsage) {
+  testing::TempDir dir;
+  const auto traj = dir.Path() / "t.txt";
+  const CliRun association = Doaslam("run " + kTumSlice.string() + " --association near -o " + traj.string());
+  EXPECT_EQ(association.exit_code, 2);
+  EXPECT_TRUE(Contains(association.output, "--association: DOA association 'near': expected nearest or union"))
+      << association.output;
+  const auto file = dir.Write("masks", "not a folder");
+  const CliRun masks = Doaslam("run " + kTumSlice.string() + " --masks " + file.string() + " -o " + traj.string());
+  EXPECT_EQ(masks.exit_code, 2);
+  EXPECT_TRUE(Contains(masks.output, "--masks " + file.string() + ": exists and is not a folder")) << masks.output;
+  EXPECT_FALSE(std::filesystem::exists(traj));
 }
 
 // a sequence shorter than the DOA warm-up gives no pose, and run says so
@@ -128,7 +142,8 @@ TEST(RunCli, SequenceWithoutDepthExitsWith2) {
   const CliRun run =
       Doaslam("run " + seq.string() + " --method vo -o " + (dir.Path() / "t.txt").string());
   EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_TRUE(Contains(run.output, "depth")) << run.output;
+  EXPECT_TRUE(Contains(run.output, "has no associated rgb/depth pairs (is depth.txt empty or missing?)"))
+      << run.output;
 }
 
 std::string ReadAll(const std::filesystem::path& file) {

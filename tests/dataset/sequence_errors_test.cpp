@@ -6,6 +6,7 @@
 #include <sndfile.h>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include "doaslam/dataset/audio_io.hpp"
 #include "doaslam/dataset/calibration.hpp"
@@ -64,6 +65,25 @@ TEST_F(DamagedSequence, ImageSizeDiffersFromCalibration) {
   WriteCalibration(seq_ / "calibration.yaml", c);
   ExpectErrorContaining<InputError>([&] { Sequence::Open(seq_); },
                                     {"is 64x48 but the calibration (calibration.yaml) says 640x48"});
+}
+
+// Open decodes the first image of each list; a later one of another size fails when it is
+// loaded, naming that file.
+TEST_F(DamagedSequence, LaterImageOfAnotherSize) {
+  const Sequence seq = Sequence::Open(seq_);
+  const cv::Mat small(24, 32, CV_16UC1, cv::Scalar(1000));
+  const auto depth = seq_ / seq.Frames()[2].depth_path;
+  ASSERT_TRUE(cv::imwrite(depth.string(), small));
+  const auto rgb = seq_ / seq.Frames()[1].rgb_path;
+  ASSERT_TRUE(cv::imwrite(rgb.string(), cv::Mat(24, 32, CV_8UC3, cv::Scalar(1, 2, 3))));
+  const auto mask = seq_ / seq.MaskList()[2].path;
+  ASSERT_TRUE(cv::imwrite(mask.string(), small));
+  const Sequence reopened = Sequence::Open(seq_);
+  EXPECT_EQ(reopened.LoadDepth_m(1).size(), cv::Size(64, 48));
+  ExpectErrorContaining<InputError>([&] { reopened.LoadDepth_m(2); },
+                                    {depth.string(), "is 32x24 but the calibration (calibration.yaml) says 64x48"});
+  ExpectErrorContaining<InputError>([&] { reopened.LoadRgb(1); }, {rgb.string(), "is 32x24"});
+  ExpectErrorContaining<InputError>([&] { reopened.LoadMaskNear(seq.MaskList()[2].t_s); }, {mask.string(), "is 32x24"});
 }
 
 TEST_F(DamagedSequence, UnknownKeyInSequenceYaml) {
