@@ -3,7 +3,6 @@
 // Randomised-input test of every text and YAML parser: seeded mutations of valid files must either
 // parse or throw doaslam::Error; never crash, hang or throw anything else. The sanitizer build runs
 // it under ASan+UBSan. Each parser gets a fixed mutation stream, capped by a time budget.
-#include <chrono>
 #include <functional>
 #include <random>
 #include <string>
@@ -23,8 +22,8 @@
 namespace doaslam::dataset {
 namespace {
 
-constexpr int kMaxIterations = 4000;
-constexpr auto kBudget = std::chrono::milliseconds(1500);
+// the same mutations on every machine, so a failure found once is found again
+constexpr int kIterations = 1000;
 
 const char* const kTokens[] = {"nan", "-inf", "1e308", "-0", "#", "\n", ",", "\t", "  ", "[", "]",
                                "{", "}", ":", "- ", "\"", "'", "1e-320", "999999999999999999999",
@@ -63,9 +62,8 @@ TEST_P(ParserFuzz, OnlyDoaslamErrors) {
   const auto file = dir.Write(target.name, target.seed_text);
   ASSERT_NO_THROW(target.parse(file)) << "the seed input must be valid";
   std::mt19937 rng(12345);
-  const auto start = std::chrono::steady_clock::now();
   int accepted = 0, rejected = 0;
-  for (int i = 0; i < kMaxIterations && std::chrono::steady_clock::now() - start < kBudget; ++i) {
+  for (int i = 0; i < kIterations; ++i) {
     const std::string input = Mutate(target.seed_text, rng);
     dir.Write(target.name, input);
     try {

@@ -74,8 +74,8 @@ TEST(Report, SelfContainedWithTablesPlotsAndFrame) {
 // Opens the report in headless Chromium (Debian's chromium package): it must load, keep its plots
 // in the rendered DOM, and paint a page that is not blank.
 TEST(Report, RendersInHeadlessChromium) {
-  const char* chromium = "/usr/bin/chromium";
-  if (!std::ifstream(chromium)) GTEST_SKIP() << "chromium is not installed (scripts/setup.sh installs it)";
+  const std::string chromium = DOASLAM_CHROMIUM;  // found by CMake
+  if (chromium.empty()) GTEST_SKIP() << "chromium was not found at configure time (scripts/setup.sh installs it)";
   doaslam::testing::TempDir tmp;
   const auto page = tmp.Write("report.html", MakeReport());
   const std::string flags =
@@ -85,8 +85,8 @@ TEST(Report, RendersInHeadlessChromium) {
   const std::string dump = tmp.Path().string() + "/dom.html";
   const std::string shot = tmp.Path().string() + "/shot.png";
   const std::string url = "file://" + page.string();
-  ASSERT_EQ(std::system((std::string(chromium) + flags + " --dump-dom " + url + " > " + dump + " 2>/dev/null").c_str()), 0);
-  ASSERT_EQ(std::system((std::string(chromium) + flags + " --window-size=1400,1800 --screenshot=" + shot +
+  ASSERT_EQ(std::system((chromium + flags + " --dump-dom " + url + " > " + dump + " 2>/dev/null").c_str()), 0);
+  ASSERT_EQ(std::system((chromium + flags + " --window-size=1400,1800 --screenshot=" + shot +
                          " " + url + " > /dev/null 2>&1").c_str()), 0);
   std::ifstream in(dump);
   const std::string dom((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

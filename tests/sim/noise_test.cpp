@@ -14,6 +14,7 @@
 #include "doaslam/dataset/audio_io.hpp"
 #include "doaslam/error.hpp"
 #include "support/expect_error.hpp"
+#include "support/temp_dir.hpp"
 
 namespace doaslam::sim {
 namespace {
@@ -55,7 +56,8 @@ TEST(Noise, PinkHasOneOverFSpectrum) {
 
 // A 48 kHz stereo file becomes a 16 kHz mono source signal (channel mean), tone level kept.
 TEST(Noise, SourceSignalFromWavResamplesAndMixesDown) {
-  const auto file = std::filesystem::temp_directory_path() / "doaslam_sim_noise_test.wav";
+  const doaslam::testing::TempDir dir;
+  const auto file = dir.Path() / "stereo.wav";
   AudioSignal stereo{.sample_rate_hz = 48000.0, .samples = Eigen::MatrixXf(2, 48000)};
   for (Eigen::Index n = 0; n < 48000; ++n) {
     const double s = std::sin(2.0 * std::numbers::pi * 440.0 * static_cast<double>(n) / 48000.0);
@@ -64,9 +66,9 @@ TEST(Noise, SourceSignalFromWavResamplesAndMixesDown) {
   }
   dataset::WriteWav(file, stereo);
   const Eigen::VectorXf x = SourceSignalFromWav(file, 16000.0);
-  std::filesystem::remove(file);
   EXPECT_NEAR(static_cast<double>(x.size()), 16000.0, 2.0);
   EXPECT_NEAR(Rms(x.segment(2000, 12000)), 0.4 / std::sqrt(2.0), 0.005);
+  std::filesystem::remove(file);
   ExpectErrorContaining<IoError>([&] { SourceSignalFromWav(file, 16000.0); },
                                  {"cannot read sound file '" + file.string() + "'"});
   ExpectErrorContaining<InputError>([&] { SourceSignalFromWav(file, -1.0); },

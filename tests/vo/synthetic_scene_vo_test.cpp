@@ -84,11 +84,15 @@ TEST(SyntheticSceneVo, TracksWithAnExclusionMaskAndKeepsNoFeatureInIt) {
   const VoRun run = RunVo(mask);
   const eval::AteResult ate = eval::ComputeAte(run.truth, run.estimate);
   EXPECT_LE(ate.translation_m.rmse, 0.015);
-  OrbExtractor extractor;
-  const OrbFeatures f = extractor.Extract(Frames()[0].gray, mask);
-  for (const auto& kp : f.keypoints) {
-    EXPECT_EQ(mask.at<uchar>(cvRound(kp.pt.y), cvRound(kp.pt.x)), 0) << kp.pt;
+  // the odometry's own features: no inlier of any frame lies in the mask
+  std::size_t inliers = 0;
+  for (const auto& r : run.results) {
+    for (const auto& px : r.inlier_px) {
+      EXPECT_EQ(mask.at<uchar>(cvRound(px.y), cvRound(px.x)), 0) << "t = " << r.t_s << " s: " << px;
+      ++inliers;
+    }
   }
+  EXPECT_GT(inliers, 100u * kFrames);
 }
 
 // A full-height band over the left 75 % of the first image (the cap of doaslam's bands) leaves the

@@ -174,8 +174,8 @@ TEST(DprtfLocalizer, SingleSourceAt5dbSnr) {
 }
 
 // A continuously sounding source sweeping at `rate` deg/s after 0.5 s of noise;
-// scored from 0.5 s after its onset with a 5 deg gate.
-test::DoaScore ScoreSweep(double rate_deg_per_s, const CgmmOptions &cgmm) {
+// scored from 0.5 s after its onset with a gate of `gate_deg`.
+test::DoaScore ScoreSweep(double rate_deg_per_s, const CgmmOptions &cgmm, double gate_deg = 5.0) {
   const auto n = static_cast<Eigen::Index>(3.0 * kFs);
   const Eigen::VectorXf s = test::SteadyNoise(n, kFs, kSilent_s, 5);
   const auto azimuth = [rate_deg_per_s](double t_s) {
@@ -185,7 +185,7 @@ test::DoaScore ScoreSweep(double rate_deg_per_s, const CgmmOptions &cgmm) {
       AzureKinectArray(), {{azimuth, s}}, kFs, 20.0, 3);
   const std::vector<test::ScoredSource> truth{
       {azimuth, [](double) { return true; }}};
-  return test::ScoreDoa(Localize(x, cgmm), truth, kSilent_s + 0.5, 5.0);
+  return test::ScoreDoa(Localize(x, cgmm), truth, kSilent_s + 0.5, gate_deg);
 }
 
 // With a faster EG step and no entropy term the weights follow a source moving
@@ -201,11 +201,13 @@ TEST(DprtfLocalizer, MovingSourceTrackedWithin5Degrees) {
 
 // The reference constants (eta = 0.07, gamma = 0.1) favour sparse, steady maps:
 // the entropy term holds the old peak, so at 20 deg/s the reported peak trails
-// by more than 5 deg most of the time (doa.md section 4.4). This pins the
-// documented behaviour of the defaults.
+// by more than 5 deg most of the time (doa.md section 4.4), yet it is there: within
+// 25 deg in nearly every frame. This pins the documented behaviour of the defaults.
 TEST(DprtfLocalizer, DefaultEgLagsAMovingSource) {
-  const auto score = ScoreSweep(20.0, {});
-  EXPECT_LT(score.DetectionRate(), 0.5);
+  EXPECT_LT(ScoreSweep(20.0, {}).DetectionRate(), 0.5);
+  const auto loose = ScoreSweep(20.0, {}, 25.0);
+  std::printf("EG defaults at 20 deg/s: within 25 deg in %.3f of the frames\n", loose.DetectionRate());
+  EXPECT_GE(loose.DetectionRate(), 0.9);
 }
 
 // Sensor noise alone: after the warm-up no frame reports a source.
@@ -215,7 +217,11 @@ TEST(DprtfLocalizer, NoiseOnlyGivesNoDetections) {
       {{[](double) { return 0.0; }, Eigen::VectorXf::Zero(4 * 16000)}}, kFs,
       20.0, 17);
   int detections = 0;
-  for (const auto &frame : Localize(x)) {
+  const auto frames = Localize(x);
+  // every STFT frame comes out, (n - 256) / 128 + 1, with a finite weight map
+  EXPECT_EQ(frames.size(), static_cast<std::size_t>((x.cols() - 256) / 128 + 1));
+  for (const auto &frame : frames) {
+    EXPECT_TRUE(frame.weights.allFinite());
     if (frame.t_s > 0.5)
       detections += static_cast<int>(frame.peaks.size());
   }

@@ -179,14 +179,10 @@ TEST(DprtfRoom, OneSourceT60_05_Snr10) {
 }
 
 // A source 0.6 m in front of the x = 0 wall: its first-order image, 10 deg away and delayed by
-// 3 ms, falls inside the direct-path frame of the CTF model and pulls the estimate (measured
-// 2.97 deg on 2026-12-13, at the goal; the tolerance leaves 0.25 deg for the rounding of other
-// SIMD widths).
+// 3 ms, falls inside the direct-path frame of the CTF model and pulls the estimate to the edge of
+// the goal (mean error 2.97 deg on 2026-12-13, GCC 12, AVX2).
 TEST(DprtfRoom, OneSourceNearAWallT60_05_Snr10) {
-  const auto score = LocaliseAndPrint({0.5, 10.0, {{-150.0, 2.2}}});
-  EXPECT_GE(score.DetectionRate(), 0.9);
-  EXPECT_LE(score.MeanError_deg(), 3.25);
-  EXPECT_LE(score.FalsePerFrame(), 0.05);
+  ExpectGoals(LocaliseAndPrint({0.5, 10.0, {{-150.0, 2.2}}}));
 }
 
 // Two talkers taking turns; the second sits 0.77 m from the y = 5 m wall.

@@ -61,6 +61,16 @@ TEST(ZonesFromWeights, CapAndWrapAround) {
       {"SoundZoneOptions::keep_fraction = 0", "violated: keep_fraction > 0 && keep_fraction <= 1"});
 }
 
+// A peak without weight (a doa.txt line may say 0) has nothing to grow along: the zone keeps its
+// minimum width instead of running over the flat zeros to the cap.
+TEST(ZonesFromWeights, APeakWithoutWeightKeepsTheMinimumWidth) {
+  const auto zones = ZonesFromWeights(AzimuthGrid(), Eigen::VectorXf::Zero(72), {30.0 * kDeg},
+                                      {.max_half_width_deg = 30.0, .min_half_width_deg = 10.0});
+  ASSERT_EQ(zones.size(), 1u);
+  EXPECT_NEAR(zones[0].low_rad / kDeg, 20.0, 1e-9);
+  EXPECT_NEAR(zones[0].high_rad / kDeg, 40.0, 1e-9);
+}
+
 TEST(ZoneMask, BandsCoverTheProjectedColumnsOverTheFullHeight) {
   const PinholeCamera cam{.width = 640, .height = 480, .fx = 500.0, .fy = 500.0, .cx = 320.0, .cy = 240.0};
   Eigen::Isometry3d cam_from_array = AzureKinectCamFromArray();
