@@ -73,7 +73,7 @@ if e2e:
                   f"real-time factor {r['doa']['real_time_factor']:.3f}")
     md.append(f"- VO, 1 thread: {r['vo']['frames_per_s']:.1f} frames/s (odometry only)")
     if r['pipeline']:
-        md.append(f"- doaslam pipeline, 2 threads: {r['pipeline']['frames_per_s']:.1f} frames/s "
+        md.append(f"- doaslam pipeline, 3 threads: {r['pipeline']['frames_per_s']:.1f} frames/s "
                   f"({r['pipeline']['times_real_time']:.2f}x real time)")
     md.append(f"- peak resident memory {r['memory']['peak_rss_mib']:.0f} MiB")
 tmp = f'{target}.tmp'

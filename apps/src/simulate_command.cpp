@@ -100,7 +100,7 @@ void RegisterSimulateCommand(CLI::App& app) {
   cmd->add_option("--duration", args->duration_s, "Duration in seconds (overrides the scenario's)");
   cmd->add_option("--width", args->width, "Image width in pixels")->check(CLI::Range(16, 4096));
   cmd->add_option("--height", args->height, "Image height in pixels")->check(CLI::Range(16, 4096));
-  cmd->add_flag("--no-audio", args->no_audio, "Skip audio.wav and doa_groundtruth.txt");
+  cmd->add_flag("--no-audio", args->no_audio, "Skip audio.wav, audio.txt and doa_groundtruth.txt");
   cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)")
       ->check(NonNegative());
   cmd->add_flag("--force", args->force, "Replace an existing output folder");

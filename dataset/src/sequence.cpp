@@ -8,6 +8,7 @@
 #include "doaslam/dataset/image_io.hpp"
 #include "doaslam/dataset/trajectory_io.hpp"
 #include "doaslam/error.hpp"
+#include "text_lines.hpp"
 
 namespace doaslam::dataset {
 
@@ -25,7 +26,7 @@ void RequireFilesExist(const fs::path& dir, const std::string& list_name,
   for (std::size_t i = 0; i < list.size(); ++i) {
     if (!Exists(dir / list[i].path)) {
       throw InputError((dir / list_name).string() + ": entry " + std::to_string(i + 1) +
-                       " (t = " + std::to_string(list[i].t_s) + ") names '" + list[i].path +
+                       " (t = " + detail::FormatExact(list[i].t_s) + ") names '" + list[i].path +
                        "', which does not exist");
     }
   }
