@@ -133,9 +133,9 @@ void RunDoa(const DoaArgs& args) {
     detections += static_cast<long long>(frame.peaks.size());
   };
   // stream in 0.1 s blocks, as a live capture would deliver them
-  const Eigen::Index block = 1600;
-  for (Eigen::Index j = 0; j < rec.audio.NumFrames(); j += block) {
-    localizer->Push(rec.audio.samples.middleCols(j, std::min(block, rec.audio.NumFrames() - j)),
+  const auto block_samples = static_cast<Eigen::Index>(std::lround(0.1 * rec.audio.sample_rate_hz));
+  for (Eigen::Index j = 0; j < rec.audio.NumFrames(); j += block_samples) {
+    localizer->Push(rec.audio.samples.middleCols(j, std::min(block_samples, rec.audio.NumFrames() - j)),
                     on_frame);
   }
   dataset::WriteDoaEstimates(args.output, estimates);

@@ -67,8 +67,9 @@ std::optional<double> SoundingSourceRadius_m(const std::vector<dataset::ObjectIn
 
 /// Throws InputError when the method needs something the sequence lacks (audio and array for
 /// DOA methods, masks for vo+oracle), when images, depth and calibration disagree (size, a
-/// depth scale that puts the median depth outside 0.05–20 m), or for a source radius outside
-/// (0, 5] m. `progress(done, total)` is called after every image.
+/// depth scale that puts the median depth outside 0.05–20 m), or for a --source-radius outside
+/// (0, 5] m (the one objects.yaml gives is taken as it is). `progress(done, total)` is called
+/// after every image.
 RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
                         const std::function<void(std::size_t, std::size_t)>& progress = {});
 

@@ -172,9 +172,9 @@ cv::Mat ZoneMasker::RefineWithDepth(const cv::Mat& band, const SourceSurface& su
   const cv::Mat band_box = band(box), depth_box = depth_m(box);
   // the connected pixels of the band from the tolerance in front of the surface's depth to the
   // source's body behind it
-  const double tol = std::max(opt.depth_tolerance_m, opt.depth_tolerance_ratio * surface.depth_m);
-  const double far = std::max(tol, opt.far_extent_m);
-  cv::Mat within = (depth_box > surface.depth_m - tol) & (depth_box < surface.depth_m + far) & band_box;
+  const double tol_m = std::max(opt.depth_tolerance_m, opt.depth_tolerance_ratio * surface.depth_m);
+  const double far_m = std::max(tol_m, opt.far_extent_m);
+  cv::Mat within = (depth_box > surface.depth_m - tol_m) & (depth_box < surface.depth_m + far_m) & band_box;
   if (level) {
     // the floor: level pixels near the floor plane, or without one, lower than the seed (camera y
     // grows downwards); a robot's top is level too, but above the floor
