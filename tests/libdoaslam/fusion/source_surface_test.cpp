@@ -114,6 +114,26 @@ TEST(FindSourceSurface, FindsARobotWhoseCentreIsOutsideTheView) {
   EXPECT_NEAR(surface->range_m, std::hypot(depth_m, -kCam.cx / kCam.fx * depth_m), 0.04);
 }
 
+// The array mounted upside down (turned about its x axis): azimuths mirror, so a source behind
+// the camera at -100 deg lies to the left. Its zone (-175 to -25 deg) reaches into the view at the
+// left border, where a box's edge is (columns 0-20); the surface is looked for there, not at the
+// band's inner edge (column 86), where only the far wall is.
+TEST(FindSourceSurface, ASourceBehindTheCameraIsLookedForOnTheSideItLiesTowards) {
+  Eigen::Isometry3d cam_from_array = AzureKinectCamFromArray() * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX());
+  cam_from_array.translation().setZero();
+  const AzimuthProjector projector(kCam, cam_from_array);
+  ASSERT_FALSE(projector.FarFieldColumn(-100.0 * kDeg).has_value()) << "the centre is behind the camera";
+  ASSERT_LT(*projector.FarFieldColumn(-30.0 * kDeg), kCam.cx) << "negative azimuths lie to the left";
+  const double depth_m = 1.0;
+  const double left_m = (-100.0 - kCam.cx) / kCam.fx * depth_m, right_m = (20.0 - kCam.cx) / kCam.fx * depth_m;
+  const BoxScene scene{.box_center_x_m = 0.5 * (left_m + right_m), .box_depth_m = depth_m,
+                       .box_half_width_m = 0.5 * (right_m - left_m)};
+  const auto surface = FindSourceSurface(scene.Render(), projector, ZoneAround(-100.0 * kDeg, 75.0));
+  ASSERT_TRUE(surface.has_value());
+  EXPECT_LE(surface->pixel.x, 20);
+  EXPECT_NEAR(surface->range_m, std::hypot(depth_m, right_m), 0.1) << "the box, not the wall 5 m away";
+}
+
 // A box 0.9 m wide (an AGV side-on) 2 m straight ahead, and one 1.6 m ahead and 0.25 m to the
 // left; the DOA zone alone is +-5 deg and the floor at the bottom of the image is nearer than the
 // box. The range-aware zone spans the box's projected columns cx + fx (x_c -+ w) / Z: centred to
