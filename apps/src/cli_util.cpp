@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "doaslam/error.hpp"
 #include "progress_bar.hpp"
 
 namespace doaslam::apps {
@@ -44,6 +45,13 @@ CLI::Validator Positive() {
 
 CLI::Validator NonNegative() {
   return Compare(">= 0", [](double v) { return v >= 0.0; });
+}
+
+void CreateOutputFolder(const std::filesystem::path& dir, const std::string& option) {
+  if (std::filesystem::exists(dir) && !std::filesystem::is_directory(dir)) {
+    throw InputError(option + " " + dir.string() + ": exists and is not a folder");
+  }
+  std::filesystem::create_directories(dir);
 }
 
 int DefaultThreads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }

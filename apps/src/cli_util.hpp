@@ -22,6 +22,10 @@ std::string Fmt(const char* format, double value);
 CLI::Validator Positive();
 CLI::Validator NonNegative();
 
+/// Creates the output folder `dir` (and its parents); throws InputError "<option> DIR: exists and is
+/// not a folder" when a file is in the way.
+void CreateOutputFolder(const std::filesystem::path& dir, const std::string& option);
+
 /// Worker threads when the user gives none: every core the machine reports, at least 1.
 int DefaultThreads();
 

@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
 #include "doaslam/dataset/doa_estimates.hpp"
 #include "doaslam/dataset/doa_weights.hpp"
@@ -253,9 +254,7 @@ void RunLeaderboard(const LeaderboardArgs& args) {
   const auto sequences = ExpandInputs(args.inputs);
   RequireDistinctNames(sequences);
   const fs::path out_dir(args.output);
-  if (fs::exists(out_dir) && !fs::is_directory(out_dir)) {
-    throw InputError("-o " + out_dir.string() + ": exists and is not a folder");
-  }
+  CreateOutputFolder(out_dir, "-o");
   fs::create_directories(out_dir / "runs");
 
   std::vector<Task> tasks;

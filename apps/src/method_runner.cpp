@@ -155,13 +155,7 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
     }
     audio = seq.LoadAudio(request.pipeline.doa.stft.sample_rate_hz);
   }
-  if (!request.masks_dir.empty()) {
-    const std::filesystem::path masks_dir(request.masks_dir);
-    if (std::filesystem::exists(masks_dir) && !std::filesystem::is_directory(masks_dir)) {
-      throw InputError("--masks " + masks_dir.string() + ": exists and is not a folder");
-    }
-    std::filesystem::create_directories(masks_dir);
-  }
+  if (!request.masks_dir.empty()) CreateOutputFolder(request.masks_dir, "--masks");
 
   std::vector<double> rgb_t_s;
   for (const auto& f : frames) rgb_t_s.push_back(f.rgb_t_s);
