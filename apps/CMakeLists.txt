@@ -17,6 +17,7 @@ add_executable(doaslam
   src/info_command.cpp
   src/leaderboard_command.cpp
   src/machine_facts.cpp
+  src/mask_evaluation.cpp
   src/method_runner.cpp
   src/progress_bar.cpp
   src/rir_command.cpp

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) doaslam authors
-// `doaslam eval ate|rpe GT EST`: trajectory error with the TUM benchmark's definitions.
+// `doaslam eval ate|rpe|doa GT EST`: trajectory error with the TUM benchmark's definitions, DOA
+// metrics as LOCATA defines them; `doaslam eval mask SEQ MASKS`: exclusion masks against the
+// sequence's instance masks.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -11,8 +13,10 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
+#include "mask_evaluation.hpp"
 #include "doaslam/dataset/doa_estimates.hpp"
 #include "doaslam/dataset/doa_groundtruth.hpp"
+#include "doaslam/dataset/sequence.hpp"
 #include "doaslam/dataset/trajectory_io.hpp"
 #include "doaslam/eval/doa_metrics.hpp"
 #include "doaslam/eval/trajectory_error.hpp"
@@ -152,6 +156,35 @@ void RunDoa(const EvalArgs& args) {
   if (args.json) std::cout << json_out.dump(2) << "\n";
 }
 
+nlohmann::json ToJson(const eval::MaskScores& m) {
+  const auto value_or_null = [](bool defined, double v) { return defined ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  return {{"precision", value_or_null(m.HasPrecision(), m.Precision())},
+          {"recall", value_or_null(m.HasRecall(), m.Recall())},
+          {"iou", value_or_null(m.union_px > 0, m.Iou())},
+          {"predicted_px", m.predicted_px}, {"truth_px", m.truth_px},
+          {"intersection_px", m.intersection_px}, {"union_px", m.union_px}};
+}
+
+void PrintLines(const std::string& prefix, const eval::MaskScores& m) {
+  std::printf("%s.precision %s\n", prefix.c_str(), Or(m.HasPrecision(), m.Precision(), "%.4f").c_str());
+  std::printf("%s.recall %s\n", prefix.c_str(), Or(m.HasRecall(), m.Recall(), "%.4f").c_str());
+  std::printf("%s.iou %s\n", prefix.c_str(), Or(m.union_px > 0, m.Iou(), "%.4f").c_str());
+}
+
+void RunMask(const EvalArgs& args) {
+  const auto seq = dataset::Sequence::Open(args.groundtruth);
+  const MaskEvaluation m = EvaluateMaskFolder(seq, args.estimate);
+  if (args.json) {
+    nlohmann::json j{{"images", m.images}, {"missing", m.missing}, {"moving", ToJson(m.moving)}};
+    j["sounding"] = m.sounding ? ToJson(*m.sounding) : nlohmann::json(nullptr);
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::printf("mask.images %zu\nmask.missing %zu\n", m.images, m.missing);
+  if (m.sounding) PrintLines("mask.sounding", *m.sounding);
+  PrintLines("mask.moving", m.moving);
+}
+
 }  // namespace
 
 void RegisterEvalCommand(CLI::App& app) {
@@ -185,6 +218,17 @@ void RegisterEvalCommand(CLI::App& app) {
       ->check(CLI::Range(0.001, 180.0));
   doa->add_flag("--json", doa_args->json, "print one JSON object instead of lines");
   doa->callback([doa_args] { RunDoa(*doa_args); });
+
+  auto mask_args = std::make_shared<EvalArgs>();
+  auto* mask = eval_cmd->add_subcommand(
+      "mask", "Exclusion masks against the instance masks: precision, recall and IoU for the sounding and the moving objects");
+  mask->add_option("SEQ", mask_args->groundtruth, "Sequence folder with mask.txt")->required()->check(CLI::ExistingDirectory);
+  mask->add_option("MASKS", mask_args->estimate,
+                   "Folder of 8-bit PNGs named by the image's timestamp, e.g. 1000.033333.png (doaslam run --masks); "
+                   "an image without one masks nothing")
+      ->required();
+  mask->add_flag("--json", mask_args->json, "print one JSON object instead of lines");
+  mask->callback([mask_args] { RunMask(*mask_args); });
 }
 
 }  // namespace doaslam::apps

@@ -3,6 +3,8 @@
 #include "method_runner.hpp"
 
 #include "cli_util.hpp"
+#include "mask_evaluation.hpp"
+#include "sounding_objects.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -89,34 +91,6 @@ SourceRadius ChooseSourceRadius(const dataset::Sequence& seq, const RunRequest& 
   }
   return {request.pipeline.zones.source_radius_m, "default"};
 }
-
-// The objects heard at an image's time, whose pixels the zones are scored against: the sources
-// that doa_groundtruth.txt lists at its frame nearest to the image, within half an image interval
-// (a robot standing still makes no motor noise), or, without DOA ground truth, every object
-// objects.yaml marks emits_sound.
-class SoundingObjects {
- public:
-  SoundingObjects(const dataset::Sequence& seq, double image_interval_s) : max_gap_s_(0.5 * image_interval_s) {
-    if (seq.DoaGroundTruth()) {
-      labels_ = &*seq.DoaGroundTruth();
-      return;
-    }
-    for (const auto& o : seq.Objects()) {
-      if (o.emits_sound) always_.insert(o.id);
-    }
-  }
-
-  bool Any() const { return labels_ ? !labels_->empty() : !always_.empty(); }
-
-  std::set<int> At(double t_s) const {
-    return labels_ ? dataset::ActiveSourcesAt(*labels_, t_s, max_gap_s_) : always_;
-  }
-
- private:
-  double max_gap_s_;
-  const std::vector<dataset::DoaLabel>* labels_ = nullptr;
-  std::set<int> always_;
-};
 
 }  // namespace
 
@@ -233,9 +207,7 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
         }
         out.truth.push_back(std::move(truth));
         if (!request.masks_dir.empty() && !f.mask.empty()) {
-          char name[64];
-          std::snprintf(name, sizeof(name), "%.6f.png", in.t_s);
-          dataset::WritePng(std::filesystem::path(request.masks_dir) / name, f.mask);
+          dataset::WritePng(std::filesystem::path(request.masks_dir) / MaskFileName(in.t_s), f.mask);
         }
         if (i == sample_index) out.sample_frame = DrawMask(in.image, f.mask);
         if (progress) progress(i + 1, frames.size());

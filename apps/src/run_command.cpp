@@ -129,7 +129,7 @@ void RegisterRunCommand(CLI::App& app) {
   cmd->add_option("--stats", args->stats, "CSV of per-frame state, counts and stage times");
   cmd->add_option("--calibration", args->calibration, "calibration.yaml to use instead of the folder's")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--masks", args->masks, "Folder for the exclusion mask of every image (PNG)");
+  cmd->add_option("--masks", args->masks, "Folder for the exclusion mask of every image (PNG; doaslam eval mask scores them)");
   cmd->add_option("--doa", args->doa, "DOA to use instead of running it on the audio: the weight map of `doaslam doa --sources robots --weights` (the same zones as a run on the audio) or a doa.txt (peaks only: zones do not grow over the weights)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--source-radius", args->source_radius_m,

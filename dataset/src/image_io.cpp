@@ -33,15 +33,24 @@ cv::Mat ReadRgb(const std::filesystem::path& file) {
   return image;
 }
 
-cv::Mat ReadUint16(const std::filesystem::path& file) {
+namespace {
+
+// a single-channel image of `type` (CV_8UC1 or CV_16UC1), as stored
+cv::Mat ReadSingleChannel(const std::filesystem::path& file, int type) {
   cv::Mat image = Read(file, cv::IMREAD_UNCHANGED);
-  if (image.type() != CV_16UC1) {
-    throw InputError("'" + file.string() + "': expected a 16-bit single-channel PNG, got " +
-                     std::to_string(image.channels()) + " channel(s) of " +
-                     std::to_string(8 * static_cast<int>(image.elemSize1())) + " bit");
+  if (image.type() != type) {
+    throw InputError("'" + file.string() + "': expected " + (type == CV_8UC1 ? "an 8" : "a 16") +
+                     "-bit single-channel PNG, got " + std::to_string(image.channels()) +
+                     " channel(s) of " + std::to_string(8 * static_cast<int>(image.elemSize1())) + " bit");
   }
   return image;
 }
+
+}  // namespace
+
+cv::Mat ReadUint16(const std::filesystem::path& file) { return ReadSingleChannel(file, CV_16UC1); }
+
+cv::Mat ReadUint8(const std::filesystem::path& file) { return ReadSingleChannel(file, CV_8UC1); }
 
 cv::Mat DepthToMetres(const cv::Mat& depth_units, double depth_scale) {
   DOASLAM_ASSERT(depth_units.type() == CV_16UC1, "depth must be CV_16UC1");

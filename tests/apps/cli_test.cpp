@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) doaslam authors
-// The doaslam program as a user runs it: exit codes, messages and the info summary.
+// The doaslam program as a user runs it: exit codes, messages, the info summary and eval.
+#include <filesystem>
 #include <string>
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include "doaslam/dataset/image_io.hpp"
 
 #include "support/cli_run.hpp"
 #include "support/synthetic_sequence.hpp"
@@ -138,6 +142,69 @@ TEST(Cli, EvalDoaReportsBothGatesAndRejectsBadFiles) {
   EXPECT_EQ(rejected.exit_code, 2);
   EXPECT_TRUE(Contains(rejected.output, "bad.txt:1: azimuth_deg 190 is outside (-180, 180]"))
       << rejected.output;
+}
+
+
+// Three 64x48 images; object 1 (12x20 px at x = i..i+11) sounds, object 2 (10x10 px at x = 40..49)
+// moves silently. The masks cover x < 30 in the first two images; the third has no file and
+// masks nothing. Sounding: 480 of 720 px found, 2880 px masked, union 3120. Moving: 480 of 1020,
+// union 3420.
+TEST(Cli, EvalMaskScoresAFolderOfMasksAndRejectsBadOnes) {
+  doaslam::testing::TempDir tmp;
+  auto synthetic = doaslam::testing::MakeSyntheticSequence(3, 5);
+  std::erase_if(synthetic.doa, [](const doaslam::dataset::DoaLabel& l) { return l.source_id != 1; });
+  const auto seq = tmp.Path() / "seq";
+  doaslam::testing::WriteSynthetic(synthetic, seq);
+  const auto masks = tmp.Path() / "masks";
+  std::filesystem::create_directories(masks);
+  cv::Mat left = cv::Mat::zeros(48, 64, CV_8UC1);
+  left(cv::Rect(0, 0, 30, 48)).setTo(255);
+  for (const char* name : {"1000.000000.png", "1000.033333.png"}) doaslam::dataset::WritePng(masks / name, left);
+
+  const CliRun run = Doaslam("eval mask " + seq.string() + " " + masks.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (const char* line : {"mask.images 3\n", "mask.missing 1\n", "mask.sounding.precision 0.1667\n",
+                           "mask.sounding.recall 0.6667\n", "mask.sounding.iou 0.1538\n",
+                           "mask.moving.precision 0.1667\n", "mask.moving.recall 0.4706\n",
+                           "mask.moving.iou 0.1404\n"}) {
+    EXPECT_TRUE(Contains(run.output, line)) << line << " in\n" << run.output;
+  }
+  const CliRun json = Doaslam("eval mask " + seq.string() + " " + masks.string() + " --json");
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  EXPECT_TRUE(Contains(json.output, "\"truth_px\": 720")) << json.output;
+
+  // a folder holding one mask file (or none), scored against the sequence
+  const auto score_folder = [&](const std::string& folder, const char* name, const cv::Mat& image) {
+    const auto dir = tmp.Path() / folder;
+    std::filesystem::create_directories(dir);
+    if (name) doaslam::dataset::WritePng(dir / name, image);
+    return Doaslam("eval mask " + seq.string() + " " + dir.string());
+  };
+  // nothing masked at all: precision is undefined, never NaN
+  const CliRun none = score_folder("blank", "1000.000000.png", cv::Mat::zeros(48, 64, CV_8UC1));
+  ASSERT_EQ(none.exit_code, 0) << none.output;
+  EXPECT_TRUE(Contains(none.output, "mask.sounding.precision n/a\n")) << none.output;
+  EXPECT_TRUE(Contains(none.output, "mask.sounding.recall 0.0000\n")) << none.output;
+  EXPECT_FALSE(Contains(none.output, "nan")) << none.output;
+
+  const CliRun wrong_size = score_folder("small", "1000.033333.png", cv::Mat::zeros(48, 32, CV_8UC1));
+  EXPECT_EQ(wrong_size.exit_code, 2);
+  EXPECT_TRUE(Contains(wrong_size.output, "1000.033333.png': 32x48 pixels, the sequence's images are 64x48"))
+      << wrong_size.output;
+  const CliRun wrong_type = score_folder("deep", "1000.000000.png", cv::Mat::zeros(48, 64, CV_16UC1));
+  EXPECT_EQ(wrong_type.exit_code, 2);
+  EXPECT_TRUE(Contains(wrong_type.output, "expected an 8-bit single-channel PNG, got 1 channel(s) of 16 bit"))
+      << wrong_type.output;
+  const CliRun no_files = score_folder("empty", nullptr, {});
+  EXPECT_EQ(no_files.exit_code, 2);
+  EXPECT_TRUE(Contains(no_files.output, "has no mask for any image of")) << no_files.output;
+  EXPECT_TRUE(Contains(no_files.output, "e.g. 1000.000000.png")) << no_files.output;
+  const CliRun not_folder = Doaslam("eval mask " + seq.string() + " " + (masks / "1000.000000.png").string());
+  EXPECT_EQ(not_folder.exit_code, 2);
+  EXPECT_TRUE(Contains(not_folder.output, "1000.000000.png' is not a folder")) << not_folder.output;
+  const CliRun no_truth = Doaslam("eval mask " + kTumSlice.string() + " " + masks.string());
+  EXPECT_EQ(no_truth.exit_code, 2);
+  EXPECT_TRUE(Contains(no_truth.output, "has no ground-truth masks (mask.txt)")) << no_truth.output;
 }
 
 }  // namespace

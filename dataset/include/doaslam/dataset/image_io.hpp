@@ -16,6 +16,10 @@ cv::Mat ReadRgb(const std::filesystem::path& file);
 /// other pixel type.
 cv::Mat ReadUint16(const std::filesystem::path& file);
 
+/// 8-bit single-channel PNG (an exclusion mask: non-zero = masked). Throws InputError for any
+/// other pixel type.
+cv::Mat ReadUint8(const std::filesystem::path& file);
+
 /// Depth units to metres (CV_32F): value / depth_scale, 0 stays 0 (no data).
 cv::Mat DepthToMetres(const cv::Mat& depth_units, double depth_scale);
 
