@@ -23,7 +23,7 @@ struct MaskEvaluation {
   std::size_t missing = 0;  // of those, without a mask file: scored as masking nothing
   std::optional<eval::MaskScores> sounding;  // against the objects heard at each image; nullopt
                                              // when nothing in the sequence sounds
-  eval::MaskScores moving;                   // against every object that moves
+  eval::MaskScores moving;                   // against every object of objects.yaml that moves
 };
 
 /// Scores `masks_dir`/MaskFileName(t).png (8-bit, non-zero = masked, the image's size) for every
