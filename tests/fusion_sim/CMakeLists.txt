@@ -6,6 +6,7 @@ doaslam_add_test(MODULE fusion_sim
     simulated_fusion_test.cpp
     ${PROJECT_SOURCE_DIR}/apps/src/method_runner.cpp
     ${PROJECT_SOURCE_DIR}/apps/src/cli_util.cpp
+    ${PROJECT_SOURCE_DIR}/apps/src/mask_evaluation.cpp
     ${PROJECT_SOURCE_DIR}/apps/src/progress_bar.cpp
   LINK doaslam::sim doaslam::dataset doaslam::eval
   LABELS render)
