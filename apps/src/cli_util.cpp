@@ -64,6 +64,11 @@ double MedianInterval_s(const std::vector<double>& t_s) {
   return dt[dt.size() / 2];
 }
 
+double ImageInterval_s(const std::vector<double>& t_s) {
+  const double median_s = MedianInterval_s(t_s);
+  return median_s > 0.0 ? median_s : 1.0 / 30.0;
+}
+
 void GenerateWithProgress(const dataset::Scenario& scenario, const std::filesystem::path& dir,
                           sim::GenerateOptions options) {
   ProgressBar bar("simulate " + scenario.name, static_cast<std::size_t>(sim::NumFrames(scenario)));

@@ -32,6 +32,10 @@ int DefaultThreads();
 /// Median of the differences of consecutive timestamps; 0 with fewer than two.
 double MedianInterval_s(const std::vector<double>& t_s);
 
+/// The image interval of a sequence: MedianInterval_s of its image timestamps, or 1/30 s (the
+/// TUM rate) when there are fewer than two images.
+double ImageInterval_s(const std::vector<double>& t_s);
+
 /// Renders `scenario` into `dir` with a progress bar on the terminal (the bar's line ends before
 /// this returns).
 void GenerateWithProgress(const dataset::Scenario& scenario, const std::filesystem::path& dir,

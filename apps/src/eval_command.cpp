@@ -113,14 +113,17 @@ std::string Or(bool defined, double value, const char* format) {
   return buffer;
 }
 
+// `value` in JSON, or null when it is undefined
+nlohmann::json OrNull(bool defined, double value) { return defined ? nlohmann::json(value) : nlohmann::json(nullptr); }
+
 nlohmann::json ToJson(const eval::DoaMetrics& m) {
   nlohmann::json j{{"gate_deg", m.gate_deg}, {"frames", m.frames}, {"truths", m.truths},
                    {"estimates", m.estimates}, {"matched", m.matched},
                    {"miss_rate", m.miss_rate}, {"false_alarm_rate", m.false_alarm_rate},
                    {"false_alarms_per_s", m.false_alarms_per_s}, {"ospa1_deg", m.ospa1_deg},
                    {"ospa2_deg", m.ospa2_deg}, {"duration_s", m.duration_s}};
-  j["mae_deg"] = m.matched ? nlohmann::json(m.mae_deg) : nlohmann::json(nullptr);
-  j["precision"] = m.estimates ? nlohmann::json(m.precision) : nlohmann::json(nullptr);
+  j["mae_deg"] = OrNull(m.matched > 0, m.mae_deg);
+  j["precision"] = OrNull(m.estimates > 0, m.precision);
   for (const auto& [id, pd] : m.detection_probability) j["detection_probability"][std::to_string(id)] = pd;
   return j;
 }
@@ -157,10 +160,9 @@ void RunDoa(const EvalArgs& args) {
 }
 
 nlohmann::json ToJson(const eval::MaskScores& m) {
-  const auto value_or_null = [](bool defined, double v) { return defined ? nlohmann::json(v) : nlohmann::json(nullptr); };
-  return {{"precision", value_or_null(m.HasPrecision(), m.Precision())},
-          {"recall", value_or_null(m.HasRecall(), m.Recall())},
-          {"iou", value_or_null(m.union_px > 0, m.Iou())},
+  return {{"precision", OrNull(m.HasPrecision(), m.Precision())},
+          {"recall", OrNull(m.HasRecall(), m.Recall())},
+          {"iou", OrNull(m.union_px > 0, m.Iou())},
           {"predicted_px", m.predicted_px}, {"truth_px", m.truth_px},
           {"intersection_px", m.intersection_px}, {"union_px", m.union_px}};
 }

@@ -30,8 +30,7 @@ MaskEvaluation EvaluateMaskFolder(const dataset::Sequence& seq, const fs::path& 
 
   std::vector<double> rgb_t_s;
   for (const auto& entry : seq.RgbList()) rgb_t_s.push_back(entry.t_s);
-  const double median_s = MedianInterval_s(rgb_t_s);
-  const SoundingObjects sounding(seq, median_s > 0.0 ? median_s : 1.0 / 30.0);
+  const SoundingObjects sounding(seq, ImageInterval_s(rgb_t_s));
   // a parked object is static scene (as for vo+oracle and the inlier share)
   const std::set<int> static_ids = eval::StaticObjectIds(seq.ObjectTrajectories());
   std::set<int> moving_ids;
@@ -64,6 +63,10 @@ MaskEvaluation EvaluateMaskFolder(const dataset::Sequence& seq, const fs::path& 
     result.moving.Add(predicted, ids, moving_ids);
   }
   progress.Update(rgb_t_s.size());
+  if (result.images == 0) {
+    throw InputError("no colour image of '" + seq.Dir().string() +
+                     "' has a ground-truth mask within 1 ms of it (rgb.txt against mask.txt)");
+  }
   if (result.missing == result.images) {
     throw InputError("'" + masks_dir.string() + "' has no mask for any image of '" + seq.Dir().string() +
                      "' (expected files named by the image's timestamp, e.g. " + MaskFileName(rgb_t_s.front()) +

@@ -133,8 +133,7 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
 
   std::vector<double> rgb_t_s;
   for (const auto& f : frames) rgb_t_s.push_back(f.rgb_t_s);
-  const double median_s = MedianInterval_s(rgb_t_s);
-  const double interval_s = median_s > 0.0 ? median_s : 1.0 / 30.0;  // one image: the TUM rate
+  const double interval_s = ImageInterval_s(rgb_t_s);
   const SoundingObjects sounding(seq, interval_s);  // for scoring the zones against the instance masks
   const bool score_zones = method.UsesDoa() && !seq.MaskList().empty() && sounding.Any();
   const bool has_masks = !seq.MaskList().empty();

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) doaslam authors
 // The doaslam program as a user runs it: exit codes, messages, the info summary and eval.
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -205,6 +206,20 @@ TEST(Cli, EvalMaskScoresAFolderOfMasksAndRejectsBadOnes) {
   const CliRun no_truth = Doaslam("eval mask " + kTumSlice.string() + " " + masks.string());
   EXPECT_EQ(no_truth.exit_code, 2);
   EXPECT_TRUE(Contains(no_truth.output, "has no ground-truth masks (mask.txt)")) << no_truth.output;
+
+  // instance masks stamped 5 s after the images: no image has one to be scored against
+  const auto shifted = tmp.Path() / "shifted";
+  std::filesystem::copy(seq, shifted, std::filesystem::copy_options::recursive);
+  std::string list;
+  for (int i = 0; i < 3; ++i) {
+    char line[96];
+    std::snprintf(line, sizeof(line), "%.6f mask/%.6f.png\n", 1005.0 + i / 30.0, 1000.0 + i / 30.0);
+    list += line;
+  }
+  tmp.Write("shifted/mask.txt", list);
+  const CliRun unmatched = Doaslam("eval mask " + shifted.string() + " " + masks.string());
+  EXPECT_EQ(unmatched.exit_code, 2);
+  EXPECT_TRUE(Contains(unmatched.output, "has a ground-truth mask within 1 ms of it")) << unmatched.output;
 }
 
 }  // namespace
