@@ -20,6 +20,7 @@
 #include "doaslam/dataset/trajectory_io.hpp"
 #include "doaslam/eval/doa_metrics.hpp"
 #include "doaslam/eval/trajectory_error.hpp"
+#include "doaslam/error.hpp"
 
 namespace doaslam::apps {
 
@@ -51,6 +52,15 @@ void PrintLines(const std::string& prefix, const eval::ErrorStatistics& s, const
   }
 }
 
+// a TUM trajectory file that holds at least one pose (an empty one is bad input, named as such)
+Trajectory ReadPoses(const std::string& path) {
+  Trajectory poses = dataset::ReadTumTrajectory(path);
+  if (poses.empty()) {
+    throw InputError(path + ": no poses (expected 'timestamp tx ty tz qx qy qz qw' lines)");
+  }
+  return poses;
+}
+
 void AddCommonOptions(CLI::App* cmd, EvalArgs& args) {
   cmd->add_option("GT", args.groundtruth, "Ground-truth TUM trajectory")->required()->check(CLI::ExistingFile);
   cmd->add_option("EST", args.estimate, "Estimated TUM trajectory")->required()->check(CLI::ExistingFile);
@@ -60,8 +70,8 @@ void AddCommonOptions(CLI::App* cmd, EvalArgs& args) {
 }
 
 void RunAte(const EvalArgs& args) {
-  const Trajectory gt = dataset::ReadTumTrajectory(args.groundtruth);
-  const Trajectory est = dataset::ReadTumTrajectory(args.estimate);
+  const Trajectory gt = ReadPoses(args.groundtruth);
+  const Trajectory est = ReadPoses(args.estimate);
   eval::AteOptions options;
   options.association = {.max_difference_s = args.max_diff_s, .offset_s = args.offset_s};
   options.alignment = eval::ParseAlignment(args.align);
@@ -87,8 +97,8 @@ void RunAte(const EvalArgs& args) {
 }
 
 void RunRpe(const EvalArgs& args) {
-  const Trajectory gt = dataset::ReadTumTrajectory(args.groundtruth);
-  const Trajectory est = dataset::ReadTumTrajectory(args.estimate);
+  const Trajectory gt = ReadPoses(args.groundtruth);
+  const Trajectory est = ReadPoses(args.estimate);
   const eval::RpeOptions options{.delta = args.delta,
                                  .delta_unit = eval::ParseDeltaUnit(args.delta_unit),
                                  .offset_s = args.offset_s,
@@ -132,6 +142,10 @@ void RunDoa(const EvalArgs& args) {
   std::filesystem::path gt_file = args.groundtruth;
   if (std::filesystem::is_directory(gt_file)) gt_file /= "doa_groundtruth.txt";
   const auto gt = dataset::ReadDoaGroundTruth(gt_file);
+  if (gt.empty()) {
+    throw InputError(gt_file.string() + ": no active source in any frame (expected 'timestamp " +
+                     "source_id azimuth_deg elevation_deg range_m' lines)");
+  }
   const auto est = dataset::ReadDoaEstimates(args.estimate);
   std::vector<double> gates{args.gate_deg};
   if (args.gate_deg != 15.0) gates.push_back(15.0);  // LOCATA's 30 and Li et al.'s 15 (METRICS.md)

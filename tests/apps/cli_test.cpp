@@ -121,6 +121,13 @@ TEST(Cli, EvalRejectsBadInputWithExit2) {
   const CliRun align = Doaslam("eval ate " + gt.string() + " " + gt.string() + " --align affine");
   EXPECT_EQ(align.exit_code, 2);
   EXPECT_TRUE(Contains(align.output, "--align: affine not in {se3,sim3,none}")) << align.output;
+  const auto empty = tmp.Write("empty.txt", "# timestamp tx ty tz qx qy qz qw\n");
+  for (const std::string command : {"eval ate", "eval rpe"}) {
+    const CliRun none = Doaslam(command + " " + gt.string() + " " + empty.string());
+    EXPECT_EQ(none.exit_code, 2) << command;
+    EXPECT_TRUE(Contains(none.output, "empty.txt: no poses (expected 'timestamp tx ty tz qx qy qz qw' lines)"))
+        << command << ": " << none.output;
+  }
 }
 
 TEST(Cli, EvalDoaReportsBothGatesAndRejectsBadFiles) {
@@ -143,6 +150,11 @@ TEST(Cli, EvalDoaReportsBothGatesAndRejectsBadFiles) {
   EXPECT_EQ(rejected.exit_code, 2);
   EXPECT_TRUE(Contains(rejected.output, "bad.txt:1: azimuth_deg 190 is outside (-180, 180]"))
       << rejected.output;
+  const auto silent = tmp.Write("silent/doa_groundtruth.txt", "# timestamp source_id azimuth_deg elevation_deg range_m\n");
+  const CliRun no_truth = Doaslam("eval doa " + silent.parent_path().string() + " " + est.string());
+  EXPECT_EQ(no_truth.exit_code, 2);
+  EXPECT_TRUE(Contains(no_truth.output, "silent/doa_groundtruth.txt: no active source in any frame"))
+      << no_truth.output;
 }
 
 
