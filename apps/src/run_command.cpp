@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
 #include "doaslam/dataset/doa_estimates.hpp"
 #include "doaslam/dataset/doa_weights.hpp"
@@ -71,6 +72,30 @@ void PrintSummary(const RunOutput& out, const RunRequest& request) {
   }
 }
 
+// A DOA file (--doa) for another sequence or on another clock would give no image a zone and the
+// run would be vo's under another name: at least one DOA frame must fall within an image interval
+// of the first and last image. A file without any frame (nothing was detected) only warns.
+void CheckDoaCoversImages(const std::vector<DoaFrame>& doa, const dataset::Sequence& seq,
+                          const std::string& file) {
+  if (doa.empty()) {
+    std::cerr << "warning: " << file << " holds no DOA frame: no image gets a zone\n";
+    return;
+  }
+  std::vector<double> image_t_s;
+  for (const auto& f : seq.Frames()) image_t_s.push_back(f.rgb_t_s);
+  if (image_t_s.empty()) return;
+  const double interval_s = ImageInterval_s(image_t_s);
+  const double first_s = image_t_s.front() - interval_s, last_s = image_t_s.back() + interval_s;
+  const bool any = std::any_of(doa.begin(), doa.end(),
+                               [&](const DoaFrame& f) { return f.t_s >= first_s && f.t_s <= last_s; });
+  if (!any) {
+    throw InputError(file + ": its DOA frames (" + Fmt("%.3f", doa.front().t_s) + " to " +
+                     Fmt("%.3f", doa.back().t_s) + " s) fall outside the images (" +
+                     Fmt("%.3f", image_t_s.front()) + " to " + Fmt("%.3f", image_t_s.back()) +
+                     " s): the DOA of another sequence, or timestamps not on the camera clock");
+  }
+}
+
 MethodSpec ParseMethodOption(const std::string& name) {
   try {
     return ParseMethod(name);
@@ -104,6 +129,7 @@ void Run(const RunArgs& args) {
                                          MakeCandidateGrid(*array, request.pipeline.doa.grid),
                                          request.pipeline.doa.peaks, args.doa);
     }
+    if (request.doa) CheckDoaCoversImages(*request.doa, seq, args.doa);
   }
   std::unique_ptr<ProgressBar> bar;
   const RunOutput out = RunOnSequence(seq, request, [&](std::size_t done, std::size_t total) {

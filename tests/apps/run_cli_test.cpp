@@ -153,7 +153,8 @@ std::string ReadAll(const std::filesystem::path& file) {
 
 // The weight map of `doaslam doa --sources robots` gives `doaslam run --doa` what a run on the
 // audio has: the same adaptive zones, so the same trajectory byte for byte. A doa.txt gives only
-// the peaks, from which the zones cannot grow over the weights. A map of another grid is refused.
+// the peaks, from which the zones cannot grow over the weights. A map of another grid, and peaks
+// that fall outside the images' time span, are refused.
 TEST(RunCli, DoaWeightMapReproducesTheRunOnTheAudio) {
   testing::TempDir dir;
   const auto seq = dir.Path() / "mo3";
@@ -201,6 +202,24 @@ TEST(RunCli, DoaWeightMapReproducesTheRunOnTheAudio) {
   const CliRun bad_row = Doaslam("run " + seq.string() + " --method doaslam --doa " + broken.string());
   EXPECT_EQ(bad_row.exit_code, 2);
   EXPECT_TRUE(Contains(bad_row.output, broken.string() + ":2: expected 4 numbers, got 3")) << bad_row.output;
+
+  // peaks stamped 1000 s late (another clock) would give no image a zone: refused, nothing written
+  const auto late = dir.Write("late.txt", "1000.5 10 0.3\n1000.6 12 0.3\n");
+  const auto late_traj = dir.Path() / "late_traj.txt";
+  const CliRun off_clock = Doaslam("run " + seq.string() + " --method doaslam --doa " + late.string() + " -o " +
+                                   late_traj.string());
+  EXPECT_EQ(off_clock.exit_code, 2);
+  EXPECT_TRUE(Contains(off_clock.output, late.string() + ": its DOA frames (1000.500 to 1000.600 s) fall outside "
+                                         "the images (0.000 to 2.967 s)"))
+      << off_clock.output;
+  EXPECT_FALSE(std::filesystem::exists(late_traj));
+  // a doa.txt without any detection is valid (nothing was heard) but said
+  const auto silent = dir.Write("silent.txt", "# timestamp_s azimuth_deg weight\n");
+  const CliRun unheard = Doaslam("run " + seq.string() + " --method doaslam --doa " + silent.string() + " -o " +
+                                 (dir.Path() / "silent_traj.txt").string());
+  EXPECT_EQ(unheard.exit_code, 0) << unheard.output;
+  EXPECT_TRUE(Contains(unheard.output, "warning: " + silent.string() + " holds no DOA frame: no image gets a zone"))
+      << unheard.output;
 }
 
 // Replayed at sensor rate the run reports its dropped images. Images are due once the audio of
