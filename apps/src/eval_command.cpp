@@ -143,7 +143,7 @@ void RunDoa(const EvalArgs& args) {
   if (std::filesystem::is_directory(gt_file)) gt_file /= "doa_groundtruth.txt";
   const auto gt = dataset::ReadDoaGroundTruth(gt_file);
   if (gt.empty()) {
-    throw InputError(gt_file.string() + ": no active source in any frame (expected 'timestamp " +
+    throw InputError(gt_file.string() + ": no active source in any frame (expected 'timestamp "
                      "source_id azimuth_deg elevation_deg range_m' lines)");
   }
   const auto est = dataset::ReadDoaEstimates(args.estimate);
