@@ -166,7 +166,8 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
     if (has_masks) {
       d.ids = seq.LoadMaskNear(d.in.t_s);
       if (d.ids.empty() && oracle) {
-        throw InputError("no ground-truth mask for the image at t = " + std::to_string(d.in.t_s));
+        throw InputError((seq.Dir() / "mask.txt").string() + " lists no mask within 1 ms of the image " +
+                         frames[k].rgb_path + " (t = " + Fmt("%.6f", d.in.t_s) + " s), which vo+oracle needs");
       }
       if (!d.ids.empty()) d.moving_ids = static_ids.empty() ? d.ids : eval::WithoutObjects(d.ids, static_ids);
       if (!d.ids.empty() && oracle) d.in.oracle_mask = d.moving_ids != 0;

@@ -113,6 +113,28 @@ TEST(RunCli, NoPoseAtAllIsAWarning) {
   EXPECT_EQ(dataset::ReadTumTrajectory(traj).size(), 15u);
 }
 
+// vo+oracle needs the instance mask of every image: one missing from mask.txt is named, exit 2
+TEST(RunCli, OracleWithoutTheMaskOfAnImageExitsWith2AndNamesIt) {
+  testing::TempDir dir;
+  const auto seq = dir.Path() / "short";
+  ASSERT_EQ(Doaslam("simulate mo1 --duration 0.5 --width 320 --height 240 -o " + seq.string()).exit_code, 0);
+  std::string kept;
+  {
+    std::ifstream in(seq / "mask.txt");
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("0.1 ", 0) != 0) kept += line + "\n";  // drops the mask of the image at 0.1 s
+    }
+  }
+  std::ofstream(seq / "mask.txt") << kept;
+  const auto traj = dir.Path() / "t.txt";
+  const CliRun run = Doaslam("run " + seq.string() + " --method vo+oracle -o " + traj.string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_TRUE(Contains(run.output, (seq / "mask.txt").string() + " lists no mask within 1 ms of the image "
+                                   "rgb/0.100000.png (t = 0.100000 s), which vo+oracle needs"))
+      << run.output;
+  EXPECT_FALSE(std::filesystem::exists(traj));
+}
+
 TEST(RunCli, WrongDepthScaleExitsWith2AndNamesIt) {
   testing::TempDir dir;
   const auto calib = CalibrationWith(dir, 5.0, 640);  // depth 1000x too large
