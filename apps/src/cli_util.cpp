@@ -54,6 +54,16 @@ void CreateOutputFolder(const std::filesystem::path& dir, const std::string& opt
   std::filesystem::create_directories(dir);
 }
 
+void RefuseOutputsInto(const dataset::Sequence& seq,
+                       const std::vector<std::pair<std::string, std::string>>& outputs) {
+  for (const auto& [option, path] : outputs) {
+    if (!path.empty() && seq.Owns(path)) {
+      throw InputError(option + " " + path + ": would write over the input sequence '" + seq.Dir().string() +
+                       "' (its own files and image folders are never outputs); choose another path");
+    }
+  }
+}
+
 int DefaultThreads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
 
 double MedianInterval_s(const std::vector<double>& t_s) {

@@ -5,11 +5,13 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "doaslam/dataset/scenario.hpp"
+#include "doaslam/dataset/sequence.hpp"
 #include "doaslam/sim/sequence_generator.hpp"
 
 namespace doaslam::apps {
@@ -25,6 +27,11 @@ CLI::Validator NonNegative();
 /// Creates the output folder `dir` (and its parents); throws InputError "<option> DIR: exists and is
 /// not a folder" when a file is in the way.
 void CreateOutputFolder(const std::filesystem::path& dir, const std::string& option);
+
+/// Throws InputError "<option> PATH: ..." for the first output (option, path; empty paths are
+/// skipped) that would write over a part of `seq` (Sequence::Owns), before anything is computed.
+void RefuseOutputsInto(const dataset::Sequence& seq,
+                       const std::vector<std::pair<std::string, std::string>>& outputs);
 
 /// Worker threads when the user gives none: every core the machine reports, at least 1.
 int DefaultThreads();

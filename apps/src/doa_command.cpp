@@ -75,6 +75,7 @@ Recording LoadRecording(const DoaArgs& args, double rate_hz) {
       throw InputError("--geometry " + args.geometry + ": a sequence's calibration.yaml gives the array; --geometry is for --wav");
     }
     const auto seq = dataset::Sequence::Open(args.seq);
+    RefuseOutputsInto(seq, {{"-o", args.output}, {"--weights", args.weights}});
     if (!seq.HasAudio()) throw InputError("sequence '" + args.seq + "' has no audio (audio.wav)");
     rec.array = seq.GetCalibration().array.value_or(AzureKinectArray());
     if (!seq.GetCalibration().array) {

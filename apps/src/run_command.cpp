@@ -110,6 +110,7 @@ void Run(const RunArgs& args) {
   if (!args.calibration.empty()) options.calibration = args.calibration;
   const dataset::Sequence seq = dataset::Sequence::Open(args.seq, options);
   for (const auto& w : seq.Warnings()) std::cerr << w << "\n";
+  RefuseOutputsInto(seq, {{"-o", args.output}, {"--stats", args.stats}, {"--masks", args.masks}});
   RunRequest request{.method = method, .masks_dir = args.masks, .source_radius_m = args.source_radius_m};
   request.pipeline.realtime = args.realtime;
   try {

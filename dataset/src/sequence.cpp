@@ -183,4 +183,28 @@ AudioSignal Sequence::LoadAudio(std::optional<double> sample_rate_hz) const {
   return sample_rate_hz ? Resample(signal, *sample_rate_hz) : signal;
 }
 
+bool Sequence::Owns(const fs::path& path) const {
+  // the files of docs/FORMAT.md's layout
+  static constexpr const char* kFormatFiles[] = {
+      "sequence.yaml", "calibration.yaml",    "rgb.txt",      "depth.txt", "groundtruth.txt", "audio.wav",
+      "audio.txt",     "doa_groundtruth.txt", "objects.yaml", "mask.txt",  "scenario.yaml"};
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(path, ec);
+  const fs::path dir = fs::weakly_canonical(dir_, ec);
+  if (p.parent_path() == dir &&
+      std::any_of(std::begin(kFormatFiles), std::end(kFormatFiles), [&](const char* name) { return p.filename() == name; })) {
+    return true;
+  }
+  std::vector<fs::path> folders{dir / "objects"};
+  for (const auto* list : {&rgb_, &depth_, &masks_}) {
+    for (const auto& entry : *list) folders.push_back(fs::weakly_canonical(dir_ / entry.path, ec).parent_path());
+  }
+  std::sort(folders.begin(), folders.end());
+  folders.erase(std::unique(folders.begin(), folders.end()), folders.end());
+  return std::any_of(folders.begin(), folders.end(), [&](const fs::path& folder) {
+    // p is the folder or lies below it
+    return std::mismatch(folder.begin(), folder.end(), p.begin(), p.end()).first == folder.end();
+  });
+}
+
 }  // namespace doaslam::dataset

@@ -113,6 +113,11 @@ TEST(RunCli, NoPoseAtAllIsAWarning) {
   EXPECT_EQ(dataset::ReadTumTrajectory(traj).size(), 15u);
 }
 
+std::string ReadAll(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 // vo+oracle needs the instance mask of every image: one missing from mask.txt is named, exit 2
 TEST(RunCli, OracleWithoutTheMaskOfAnImageExitsWith2AndNamesIt) {
   testing::TempDir dir;
@@ -133,6 +138,40 @@ TEST(RunCli, OracleWithoutTheMaskOfAnImageExitsWith2AndNamesIt) {
                                    "rgb/0.100000.png (t = 0.100000 s), which vo+oracle needs"))
       << run.output;
   EXPECT_FALSE(std::filesystem::exists(traj));
+}
+
+// An output path that is a file or an image folder of the input sequence is refused before
+// anything runs: -o SEQ/groundtruth.txt replaced the ground truth with the estimate, and --masks
+// SEQ/mask wrote exclusion masks over the instance masks (both are named by timestamp).
+TEST(RunCli, OutputsIntoTheInputSequenceAreRefused) {
+  testing::TempDir dir;
+  const auto seq = dir.Path() / "short";
+  ASSERT_EQ(Doaslam("simulate mo1 --duration 0.5 --width 320 --height 240 -o " + seq.string()).exit_code, 0);
+  const std::string groundtruth = ReadAll(seq / "groundtruth.txt"), mask = ReadAll(seq / "mask" / "0.000000.png");
+  const std::pair<std::string, std::string> refused[] = {
+      {"run " + seq.string() + " --method vo -o " + (seq / "groundtruth.txt").string(),
+       "-o " + (seq / "groundtruth.txt").string()},
+      {"run " + seq.string() + " --method doaslam --masks " + (seq / "mask").string() + " -o " +
+           (dir.Path() / "t.txt").string(),
+       "--masks " + (seq / "mask").string()},
+      {"run " + seq.string() + " --method vo --stats " + (seq / "rgb" / "stats.csv").string(),
+       "--stats " + (seq / "rgb" / "stats.csv").string()},
+      {"doa " + seq.string() + " --sources robots -o " + (seq / "doa_groundtruth.txt").string(),
+       "-o " + (seq / "doa_groundtruth.txt").string()},
+  };
+  for (const auto& [command, option] : refused) {
+    const CliRun run = Doaslam(command);
+    EXPECT_EQ(run.exit_code, 2) << command << "\n" << run.output;
+    EXPECT_TRUE(Contains(run.output, option + ": would write over the input sequence")) << run.output;
+  }
+  EXPECT_EQ(ReadAll(seq / "groundtruth.txt"), groundtruth);
+  EXPECT_EQ(ReadAll(seq / "mask" / "0.000000.png"), mask);
+  EXPECT_FALSE(std::filesystem::exists(dir.Path() / "t.txt"));
+  EXPECT_FALSE(std::filesystem::exists(seq / "rgb" / "stats.csv"));
+  // beside its files, the sequence folder takes outputs
+  const CliRun beside = Doaslam("run " + seq.string() + " --method vo -o " + (seq / "vo.txt").string());
+  EXPECT_EQ(beside.exit_code, 0) << beside.output;
+  EXPECT_TRUE(std::filesystem::exists(seq / "vo.txt"));
 }
 
 TEST(RunCli, WrongDepthScaleExitsWith2AndNamesIt) {
@@ -166,11 +205,6 @@ TEST(RunCli, SequenceWithoutDepthExitsWith2) {
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_TRUE(Contains(run.output, "has no associated rgb/depth pairs (is depth.txt empty or missing?)"))
       << run.output;
-}
-
-std::string ReadAll(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 // The weight map of `doaslam doa --sources robots` gives `doaslam run --doa` what a run on the

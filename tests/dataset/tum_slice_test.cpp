@@ -71,5 +71,21 @@ TEST(TumSlice, DepthInMetresIsValueOver5000) {
   EXPECT_EQ(seq.LoadRgb(10).type(), CV_8UC3);
 }
 
+// The outputs a run may not write to: the format's files and the image folders, however the path
+// is spelled; anything else in or beside the folder is free.
+TEST(TumSlice, OwnsItsFilesAndImageFoldersOnly) {
+  const Sequence seq = Sequence::Open(kTumSlice);
+  EXPECT_TRUE(seq.Owns(kTumSlice / "groundtruth.txt"));
+  EXPECT_TRUE(seq.Owns(kTumSlice / "rgb" / ".." / "depth.txt"));
+  EXPECT_TRUE(seq.Owns(kTumSlice / "calibration.yaml"));  // absent here, still the format's name
+  EXPECT_TRUE(seq.Owns(kTumSlice / "rgb"));
+  EXPECT_TRUE(seq.Owns(kTumSlice / "depth" / "masks"));
+  EXPECT_TRUE(seq.Owns(std::filesystem::absolute(kTumSlice) / "rgb" / "1305031102.175304.png"));
+  EXPECT_FALSE(seq.Owns(kTumSlice / "traj.txt"));
+  EXPECT_FALSE(seq.Owns(kTumSlice / "masks"));
+  EXPECT_FALSE(seq.Owns(kTumSlice / "rgbx"));  // a sibling named like a folder of images
+  EXPECT_FALSE(seq.Owns(kTumSlice.parent_path() / "groundtruth.txt"));
+}
+
 }  // namespace
 }  // namespace doaslam::dataset

@@ -75,6 +75,11 @@ class Sequence {
   const std::map<int, Trajectory>& ObjectTrajectories() const { return object_trajectories_; }
   const std::vector<StampedPath>& MaskList() const { return masks_; }
 
+  /// True when writing `path` could overwrite what the sequence is made of: one of the format's
+  /// files in its folder (docs/FORMAT.md), or a path in or equal to a folder of its colour, depth
+  /// or mask images or object poses. Outputs of a run on the sequence are checked against it.
+  bool Owns(const std::filesystem::path& path) const;
+
  private:
   std::filesystem::path dir_;
   std::optional<SequenceInfo> info_;
