@@ -254,6 +254,12 @@ void RunLeaderboard(const LeaderboardArgs& args) {
   for (const auto& m : methods) method_names.push_back(m.Name());
   const auto sequences = ExpandInputs(args.inputs);
   RequireDistinctNames(sequences);
+  // every sequence against every method before the first run: a broken file, or a method a
+  // sequence cannot serve, fails at once instead of after the runs before it
+  for (const auto& seq_dir : sequences) {
+    const auto seq = dataset::Sequence::Open(seq_dir);
+    for (const auto& m : methods) CheckMethodInputs(seq, m);
+  }
   const fs::path out_dir(args.output);
   CreateOutputFolder(out_dir, "-o");
   fs::create_directories(out_dir / "runs");

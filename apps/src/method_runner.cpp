@@ -103,6 +103,22 @@ std::optional<double> SoundingSourceRadius_m(const std::vector<dataset::ObjectIn
   return radius_m;
 }
 
+void CheckMethodInputs(const dataset::Sequence& seq, const MethodSpec& method, bool doa_given) {
+  CheckInputs(seq);
+  if (method.mask == MaskSource::kOracle && seq.MaskList().empty()) {
+    throw InputError("method vo+oracle needs ground-truth masks (mask.txt), and '" + seq.Dir().string() +
+                     "' has none");
+  }
+  if (method.UsesDoa() && !seq.GetCalibration().array) {
+    throw InputError("method '" + method.Name() + "' needs the microphone array: '" + seq.Dir().string() +
+                     "' has no array block in its calibration");
+  }
+  if (method.UsesDoa() && !doa_given && !seq.HasAudio()) {
+    throw InputError("method '" + method.Name() + "' needs audio, and '" + seq.Dir().string() +
+                     "' has no audio.wav");
+  }
+}
+
 RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
                         const std::function<void(std::size_t, std::size_t)>& progress) {
   const auto& cal = seq.GetCalibration();
@@ -112,23 +128,9 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
   if (method.mask == MaskSource::kAdaptiveZones || method.mask == MaskSource::kDepthZones) {
     source_radius = ChooseSourceRadius(seq, request);
   }
-  CheckInputs(seq);
-  if (method.mask == MaskSource::kOracle && seq.MaskList().empty()) {
-    throw InputError("method vo+oracle needs ground-truth masks (mask.txt), and '" + seq.Dir().string() +
-                     "' has none");
-  }
-  if (method.UsesDoa() && !cal.array) {
-    throw InputError("method '" + method.Name() + "' needs the microphone array: '" + seq.Dir().string() +
-                     "' has no array block in its calibration");
-  }
+  CheckMethodInputs(seq, method, request.doa.has_value());
   std::optional<AudioSignal> audio;
-  if (method.UsesDoa() && !request.doa) {
-    if (!seq.HasAudio()) {
-      throw InputError("method '" + method.Name() + "' needs audio, and '" + seq.Dir().string() +
-                       "' has no audio.wav");
-    }
-    audio = seq.LoadAudio(request.pipeline.doa.stft.sample_rate_hz);
-  }
+  if (method.UsesDoa() && !request.doa) audio = seq.LoadAudio(request.pipeline.doa.stft.sample_rate_hz);
   if (!request.masks_dir.empty()) CreateOutputFolder(request.masks_dir, "--masks");
 
   std::vector<double> rgb_t_s;

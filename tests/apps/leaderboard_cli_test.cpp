@@ -108,6 +108,22 @@ TEST(LeaderboardCli, BadInputExitsWith2) {
   const auto file = tmp.Path() / "file";
   std::ofstream(file) << "x";
   expect_bad(kTumSlice.string() + " --methods vo -o " + file.string(), "-o " + file.string() + ": exists and is not a folder");
+  // every sequence is checked against every method before the first run: the TUM slice has no
+  // array for doaslam, and a broken sequence after it fails before vo runs on the slice
+  expect_bad(kTumSlice.string() + " --methods vo,doaslam -o " + (tmp.Path() / "r").string(),
+             "method 'doaslam' needs the microphone array: '" + kTumSlice.string() + "' has no array block");
+  std::filesystem::create_directories(tmp.Path() / "broken");
+  for (const char* list : {"rgb.txt", "depth.txt"}) {
+    std::filesystem::copy_file(kTumSlice / list, tmp.Path() / "broken" / list);
+  }
+  for (const char* folder : {"rgb", "depth"}) {
+    std::filesystem::create_directory_symlink(std::filesystem::absolute(kTumSlice / folder),
+                                              tmp.Path() / "broken" / folder);
+  }
+  std::ofstream(tmp.Path() / "broken" / "groundtruth.txt") << "1305031102.175304 0 0 0 0 0 0 1\n1 2\n";
+  expect_bad(kTumSlice.string() + " " + (tmp.Path() / "broken").string() + " --methods vo -o " +
+                 (tmp.Path() / "r").string(),
+             (tmp.Path() / "broken" / "groundtruth.txt").string() + ":2: expected 8 numbers, got 2");
   EXPECT_FALSE(std::filesystem::exists(tmp.Path() / "r")) << "nothing written for bad input";
 }
 
