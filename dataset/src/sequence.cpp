@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "doaslam/dataset/image_io.hpp"
 #include "doaslam/dataset/trajectory_io.hpp"
@@ -188,22 +189,25 @@ bool Sequence::Owns(const fs::path& path) const {
   static constexpr const char* kFormatFiles[] = {
       "sequence.yaml", "calibration.yaml",    "rgb.txt",      "depth.txt", "groundtruth.txt", "audio.wav",
       "audio.txt",     "doa_groundtruth.txt", "objects.yaml", "mask.txt",  "scenario.yaml"};
-  std::error_code ec;
-  const fs::path p = fs::weakly_canonical(path, ec);
-  const fs::path dir = fs::weakly_canonical(dir_, ec);
-  if (p.parent_path() == dir &&
-      std::any_of(std::begin(kFormatFiles), std::end(kFormatFiles), [&](const char* name) { return p.filename() == name; })) {
+  // symbolic links resolved as far as the path exists; lexically when the file system says no
+  const auto resolved = [](const fs::path& q) {
+    std::error_code ec;
+    fs::path r = fs::weakly_canonical(q, ec);
+    return ec || r.empty() ? fs::absolute(q).lexically_normal() : r;
+  };
+  const fs::path p = resolved(path), dir = resolved(dir_);
+  if (p.parent_path() == dir && std::any_of(std::begin(kFormatFiles), std::end(kFormatFiles),
+                                            [&](const char* name) { return p.filename() == name; })) {
     return true;
   }
-  std::vector<fs::path> folders{dir / "objects"};
+  std::set<fs::path> folders{dir_ / "objects"};
   for (const auto* list : {&rgb_, &depth_, &masks_}) {
-    for (const auto& entry : *list) folders.push_back(fs::weakly_canonical(dir_ / entry.path, ec).parent_path());
+    for (const auto& entry : *list) folders.insert((dir_ / entry.path).parent_path());
   }
-  std::sort(folders.begin(), folders.end());
-  folders.erase(std::unique(folders.begin(), folders.end()), folders.end());
   return std::any_of(folders.begin(), folders.end(), [&](const fs::path& folder) {
     // p is the folder or lies below it
-    return std::mismatch(folder.begin(), folder.end(), p.begin(), p.end()).first == folder.end();
+    const fs::path f = resolved(folder);
+    return std::mismatch(f.begin(), f.end(), p.begin(), p.end()).first == f.end();
   });
 }
 

@@ -11,6 +11,7 @@
 
 #include "doaslam/dataset/sequence.hpp"
 #include "support/reference_association.hpp"
+#include "support/temp_dir.hpp"
 #include "support/tum_slice.hpp"
 
 namespace doaslam::dataset {
@@ -85,6 +86,12 @@ TEST(TumSlice, OwnsItsFilesAndImageFoldersOnly) {
   EXPECT_FALSE(seq.Owns(kTumSlice / "masks"));
   EXPECT_FALSE(seq.Owns(kTumSlice / "rgbx"));  // a sibling named like a folder of images
   EXPECT_FALSE(seq.Owns(kTumSlice.parent_path() / "groundtruth.txt"));
+  // the same folder through a symbolic link
+  const doaslam::testing::TempDir tmp;
+  std::filesystem::create_directory_symlink(std::filesystem::absolute(kTumSlice), tmp.Path() / "link");
+  EXPECT_TRUE(seq.Owns(tmp.Path() / "link" / "rgb.txt"));
+  EXPECT_TRUE(seq.Owns(tmp.Path() / "link" / "depth" / "new.png"));
+  EXPECT_FALSE(seq.Owns(tmp.Path() / "link" / "vo.txt"));
 }
 
 }  // namespace
