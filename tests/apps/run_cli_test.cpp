@@ -97,11 +97,18 @@ TEST(RunCli, BadAssociationOrMaskFolderIsBadUsage) {
 }
 
 // a sequence shorter than the DOA warm-up gives no pose, and run says so
-TEST(RunCli, NoPoseAtAllIsAWarning) {
-  testing::TempDir dir;
+// mo1 for 0.5 s at 320x240 (15 images, before the DOA methods' warm-up ends) in dir/short
+std::filesystem::path SimulateShortMo1(const testing::TempDir& dir) {
   const auto seq = dir.Path() / "short";
   const CliRun sim = Doaslam("simulate mo1 --duration 0.5 --width 320 --height 240 -o " + seq.string());
-  ASSERT_EQ(sim.exit_code, 0) << sim.output;
+  EXPECT_EQ(sim.exit_code, 0) << sim.output;
+  return seq;
+}
+
+TEST(RunCli, NoPoseAtAllIsAWarning) {
+  testing::TempDir dir;
+  const auto seq = SimulateShortMo1(dir);
+  ASSERT_TRUE(std::filesystem::exists(seq / "rgb.txt")) << "the simulation failed";
   const auto traj = dir.Path() / "t.txt";
   const CliRun run = Doaslam("run " + seq.string() + " --method doaslam -o " + traj.string());
   EXPECT_EQ(run.exit_code, 0) << run.output;
@@ -121,8 +128,8 @@ std::string ReadAll(const std::filesystem::path& file) {
 // vo+oracle needs the instance mask of every image: one missing from mask.txt is named, exit 2
 TEST(RunCli, OracleWithoutTheMaskOfAnImageExitsWith2AndNamesIt) {
   testing::TempDir dir;
-  const auto seq = dir.Path() / "short";
-  ASSERT_EQ(Doaslam("simulate mo1 --duration 0.5 --width 320 --height 240 -o " + seq.string()).exit_code, 0);
+  const auto seq = SimulateShortMo1(dir);
+  ASSERT_TRUE(std::filesystem::exists(seq / "rgb.txt")) << "the simulation failed";
   std::string kept;
   {
     std::ifstream in(seq / "mask.txt");
@@ -145,8 +152,8 @@ TEST(RunCli, OracleWithoutTheMaskOfAnImageExitsWith2AndNamesIt) {
 // SEQ/mask wrote exclusion masks over the instance masks (both are named by timestamp).
 TEST(RunCli, OutputsIntoTheInputSequenceAreRefused) {
   testing::TempDir dir;
-  const auto seq = dir.Path() / "short";
-  ASSERT_EQ(Doaslam("simulate mo1 --duration 0.5 --width 320 --height 240 -o " + seq.string()).exit_code, 0);
+  const auto seq = SimulateShortMo1(dir);
+  ASSERT_TRUE(std::filesystem::exists(seq / "rgb.txt")) << "the simulation failed";
   const std::string groundtruth = ReadAll(seq / "groundtruth.txt"), mask = ReadAll(seq / "mask" / "0.000000.png");
   const std::pair<std::string, std::string> refused[] = {
       {"run " + seq.string() + " --method vo -o " + (seq / "groundtruth.txt").string(),
