@@ -254,12 +254,11 @@ void RunLeaderboard(const LeaderboardArgs& args) {
   for (const auto& m : methods) method_names.push_back(m.Name());
   const auto sequences = ExpandInputs(args.inputs);
   RequireDistinctNames(sequences);
-  // every sequence against every method before the first run: a broken file, or a method a
-  // sequence cannot serve, fails at once instead of after the runs before it
-  for (const auto& seq_dir : sequences) {
-    const auto seq = dataset::Sequence::Open(seq_dir);
-    for (const auto& m : methods) CheckMethodInputs(seq, m);
-  }
+  // every sequence is opened (its files read and checked) before the first run, so a broken file
+  // fails at once instead of after the runs before it; a method a sequence cannot serve is a
+  // result (`failed`), recorded by its run
+  std::vector<dataset::Sequence> opened;
+  for (const auto& seq_dir : sequences) opened.push_back(dataset::Sequence::Open(seq_dir));
   const fs::path out_dir(args.output);
   CreateOutputFolder(out_dir, "-o");
   fs::create_directories(out_dir / "runs");
@@ -308,8 +307,9 @@ void RunLeaderboard(const LeaderboardArgs& args) {
   // score, tabulate, report
   std::vector<eval::MethodResult> results;
   std::vector<eval::ReportSequence> report;
-  for (const auto& seq_dir : sequences) {
-    const auto seq = dataset::Sequence::Open(seq_dir);
+  for (std::size_t s = 0; s < sequences.size(); ++s) {
+    const fs::path& seq_dir = sequences[s];
+    const dataset::Sequence& seq = opened[s];
     eval::ReportSequence section{.name = fs::absolute(seq_dir).lexically_normal().filename().string()};
     if (seq.GroundTruth()) section.groundtruth = *seq.GroundTruth();
     if (seq.DoaGroundTruth()) section.doa_groundtruth = *seq.DoaGroundTruth();

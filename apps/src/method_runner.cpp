@@ -92,17 +92,8 @@ SourceRadius ChooseSourceRadius(const dataset::Sequence& seq, const RunRequest& 
   return {request.pipeline.zones.source_radius_m, "default"};
 }
 
-}  // namespace
-
-std::optional<double> SoundingSourceRadius_m(const std::vector<dataset::ObjectInfo>& objects) {
-  std::optional<double> radius_m;
-  for (const auto& o : objects) {
-    const double r = 0.5 * std::hypot(o.size_m.x(), o.size_m.y());
-    if (o.emits_sound && r > 0.0 && (!radius_m || r > *radius_m)) radius_m = r;
-  }
-  return radius_m;
-}
-
+// CheckInputs, and what `method` needs of `seq`: the array for DOA methods, and audio unless the
+// DOA is given; masks for vo+oracle
 void CheckMethodInputs(const dataset::Sequence& seq, const MethodSpec& method, bool doa_given) {
   CheckInputs(seq);
   if (method.mask == MaskSource::kOracle && seq.MaskList().empty()) {
@@ -117,6 +108,17 @@ void CheckMethodInputs(const dataset::Sequence& seq, const MethodSpec& method, b
     throw InputError("method '" + method.Name() + "' needs audio, and '" + seq.Dir().string() +
                      "' has no audio.wav");
   }
+}
+
+}  // namespace
+
+std::optional<double> SoundingSourceRadius_m(const std::vector<dataset::ObjectInfo>& objects) {
+  std::optional<double> radius_m;
+  for (const auto& o : objects) {
+    const double r = 0.5 * std::hypot(o.size_m.x(), o.size_m.y());
+    if (o.emits_sound && r > 0.0 && (!radius_m || r > *radius_m)) radius_m = r;
+  }
+  return radius_m;
 }
 
 RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,

@@ -65,14 +65,9 @@ struct RunOutput {
 /// sequence's sounding robots; nullopt when no object sounds or has a size.
 std::optional<double> SoundingSourceRadius_m(const std::vector<dataset::ObjectInfo>& objects);
 
-/// Throws InputError when `method` needs something `seq` lacks (the array for DOA methods, and
-/// audio unless `doa_given`; masks for vo+oracle), or when its images, depth and calibration
-/// disagree (no rgb/depth pair, a first image of another size, a depth scale that puts the median
-/// depth outside 0.05–20 m). RunOnSequence runs it; the leaderboard runs it on every
-/// sequence and method before the first run.
-void CheckMethodInputs(const dataset::Sequence& seq, const MethodSpec& method, bool doa_given = false);
-
-/// Throws InputError as CheckMethodInputs does, or for a --source-radius outside
+/// Throws InputError when the method needs something the sequence lacks (audio and array for
+/// DOA methods, masks for vo+oracle), when images, depth and calibration disagree (size, a
+/// depth scale that puts the median depth outside 0.05–20 m), or for a --source-radius outside
 /// (0, 5] m (the one objects.yaml gives is taken as it is). `progress(done, total)` is called
 /// after every image.
 RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,

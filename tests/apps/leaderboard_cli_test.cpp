@@ -81,6 +81,17 @@ TEST(LeaderboardCli, SimulatedSequenceAllTablesReportAndCache) {
       << seeds.output;
 }
 
+// A method a sequence cannot serve (doaslam on the TUM slice: no audio, no array) is a result of
+// the leaderboard, not bad input: its cell says `failed` and the other methods are scored.
+TEST(LeaderboardCli, AMethodTheSequenceCannotServeIsAFailedRun) {
+  doaslam::testing::TempDir tmp;
+  const CliRun run = Doaslam("leaderboard " + kTumSlice.string() + " --methods vo,doaslam -o " +
+                             (tmp.Path() / "r").string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("| tum_fr1_xyz_120 | **0.0113** | failed |"), std::string::npos) << run.output;
+  EXPECT_TRUE(std::filesystem::exists(tmp.Path() / "r" / "report.html"));
+}
+
 TEST(LeaderboardCli, BadInputExitsWith2) {
   doaslam::testing::TempDir tmp;
   const CliRun bad = Doaslam("leaderboard " + kTumSlice.string() + " --methods vo,orbslam -o " +
@@ -108,10 +119,8 @@ TEST(LeaderboardCli, BadInputExitsWith2) {
   const auto file = tmp.Path() / "file";
   std::ofstream(file) << "x";
   expect_bad(kTumSlice.string() + " --methods vo -o " + file.string(), "-o " + file.string() + ": exists and is not a folder");
-  // every sequence is checked against every method before the first run: the TUM slice has no
-  // array for doaslam, and a broken sequence after it fails before vo runs on the slice
-  expect_bad(kTumSlice.string() + " --methods vo,doaslam -o " + (tmp.Path() / "r").string(),
-             "method 'doaslam' needs the microphone array: '" + kTumSlice.string() + "' has no array block");
+  // every sequence is opened before the first run: a broken one after the slice fails before vo
+  // runs on the slice
   std::filesystem::create_directories(tmp.Path() / "broken");
   for (const char* list : {"rgb.txt", "depth.txt"}) {
     std::filesystem::copy_file(kTumSlice / list, tmp.Path() / "broken" / list);
