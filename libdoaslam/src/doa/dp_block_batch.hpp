@@ -16,7 +16,16 @@ namespace doaslam {
 
 class DpBlockBatch {
  public:
-  static constexpr int kLanes = 16;  // one AVX-512 register, two AVX2 or four SSE2 registers
+  // One native vector register per Lanes value: wider groups on AVX2 or SSE2 spill to the stack
+  // (the 64-byte vectors of AVX-512 ran at a quarter of AVX2's speed there). A lane's arithmetic
+  // does not depend on the width, so every width gives the same DP blocks.
+#if defined(__AVX512F__)
+  static constexpr int kLanes = 16;
+#elif defined(__AVX__)
+  static constexpr int kLanes = 8;
+#else
+  static constexpr int kLanes = 4;
+#endif
   /// One value per lane (GCC/Clang vector extension).
   using Lanes = float __attribute__((vector_size(kLanes * sizeof(float))));
   using LaneMask = int __attribute__((vector_size(kLanes * sizeof(int))));
