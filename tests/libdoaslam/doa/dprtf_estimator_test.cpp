@@ -97,7 +97,8 @@ TEST(DprtfEstimator, RecoversFreeFieldRelativeTransferFunction) {
 }
 
 // Bins are solved in groups of SIMD lanes: a bin's DP block must not depend on which other bins
-// share its group or are speech in the same frame. Each bin switches between a plane wave and
+// share its group or are speech in the same frame, to the last bit, so that the group width chosen
+// for the CPU (DpBlockBatch::kLanes) cannot change the localiser's output. Each bin switches between a plane wave and
 // sensor noise on its own schedule, so groups mix speech and non-speech lanes; every bin of a
 // 63-bin estimator must equal a one-bin estimator fed with that bin alone (the frame-skip rule is
 // disabled so both classify every bin on its own).
@@ -135,11 +136,11 @@ TEST(DprtfEstimator, BinsOfALaneGroupAreIndependent) {
     for (std::size_t k = 0; k < bins.size(); ++k) {
       DprtfFeatures one;
       single[k].Update(X.col(bins[k]), one);
-      const Eigen::MatrixXcf& expected = single[k].DpBlock(0);
-      ASSERT_LE((all.DpBlock(bins[k]) - expected).norm(), 1e-4f * expected.norm() + 1e-12f)
+      // bit for bit: no lane's arithmetic involves another lane
+      ASSERT_TRUE((all.DpBlock(bins[k]).array() == single[k].DpBlock(0).array()).all())
           << "bin " << bins[k] << " frame " << all.NumFrames();
-      const Eigen::MatrixXcf expected_r = single[k].InformationMatrix(0);
-      ASSERT_LE((all.InformationMatrix(bins[k]) - expected_r).norm(), 1e-4f * expected_r.norm())
+      ASSERT_TRUE(
+          (all.InformationMatrix(bins[k]).array() == single[k].InformationMatrix(0).array()).all())
           << "bin " << bins[k] << " frame " << all.NumFrames();
     }
   }
