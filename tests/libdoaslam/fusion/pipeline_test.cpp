@@ -223,20 +223,24 @@ TEST(FusionPipeline, AnAudioErrorStopsTheRun) {
   EXPECT_LE(images_done, 20u);
 }
 
-// A dropped image reports its own timestamp with the last pose, and no odometry statistics.
+// A dropped image reports its own timestamp with the last pose, and no odometry statistics. The
+// images come at 5 Hz, so that the odometry (tens of milliseconds per image) keeps up on any
+// machine, however loaded, until decoding stalls for three image intervals.
 TEST(FusionPipeline, RealtimeDropsAnImageTheVisionThreadIsLateFor) {
   PipelineOptions options;
   options.realtime = true;
   FusionPipeline pipeline(ParseMethod("vo"), kCam, AzureKinectCamFromArray(), AzureKinectArray(), options);
+  constexpr double kInterval_s = 0.2;
   int next = 0;
   std::vector<std::pair<double, PipelineFrame>> frames;
   const PipelineTimings timings = pipeline.Run(
-      nullptr, 0.0, 1.0 / 30.0,
+      nullptr, 0.0, kInterval_s,
       [&](RgbdInput& in) {
         if (next >= 15) return false;
-        // decoding image 5 stalls for 0.2 s: it and those due before the stall ends are late
-        if (next == 5) std::this_thread::sleep_for(std::chrono::milliseconds(200));
-        in.t_s = next / 30.0;
+        // decoding image 5 stalls for 0.6 s: it reaches the vision thread about 0.6 s after it
+        // is due, image 6 0.4 s after (both later than one interval: dropped)
+        if (next == 5) std::this_thread::sleep_for(std::chrono::milliseconds(600));
+        in.t_s = next * kInterval_s;
         in.image = Data().images[static_cast<std::size_t>(next)].gray;
         in.depth_m = Data().images[static_cast<std::size_t>(next)].depth_m;
         ++next;
@@ -244,11 +248,14 @@ TEST(FusionPipeline, RealtimeDropsAnImageTheVisionThreadIsLateFor) {
       },
       [&](const RgbdInput& in, const PipelineFrame& f) { frames.emplace_back(in.t_s, f); });
   ASSERT_EQ(frames.size(), 15u);
-  EXPECT_GE(timings.dropped, 1u);
+  EXPECT_GE(timings.dropped, 2u);
   std::size_t dropped = 0;
   for (std::size_t k = 1; k < frames.size(); ++k) {
     const auto& [t_s, f] = frames[k];
     EXPECT_EQ(f.odometry.t_s, t_s);
+    if (k == 5 || k == 6) {
+      EXPECT_TRUE(f.dropped) << "image " << k << " comes after the stall";
+    }
     if (!f.dropped) continue;
     ++dropped;
     EXPECT_GE(k, 5u) << "only images from the stall on are late";
@@ -266,7 +273,9 @@ TEST(FusionPipeline, RealtimeAudioStartingFirstKeepsImagesOnTime) {
   options.realtime = true;
   const MethodRun run = RunMethod("doaslam", options, true, true, /*frames=*/15, /*audio_start_s=*/-0.5);
   EXPECT_EQ(run.frames.size(), 15u);
-  EXPECT_LE(run.timings.dropped, 2u);  // all but the first were dropped with the clocks apart
+  // with the clocks apart all but the first were dropped; a slow or loaded machine may drop a few
+  // at 30 Hz (doaslam runs at about 35 images/s on the slowest 2-core machine measured)
+  EXPECT_LE(run.timings.dropped, 5u);
   EXPECT_GE(run.timings.wall_s, 0.5 + 14.0 / 30.0);
 }
 
