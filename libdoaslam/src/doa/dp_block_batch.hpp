@@ -16,9 +16,9 @@ namespace doaslam {
 
 class DpBlockBatch {
  public:
-  // One native vector register per Lanes value: wider groups on AVX2 or SSE2 spill to the stack
-  // (the 64-byte vectors of AVX-512 ran at a quarter of AVX2's speed there). A lane's arithmetic
-  // does not depend on the width, so every width gives the same DP blocks.
+  // One native vector register per Lanes value: wider groups spill to the stack (16 lanes on AVX2
+  // took 2.5 times as long as 8, docs/PERFORMANCE.md). A lane's arithmetic does not depend on the
+  // width, so every width gives the same DP blocks.
 #if defined(__AVX512F__)
   static constexpr int kLanes = 16;
 #elif defined(__AVX__)

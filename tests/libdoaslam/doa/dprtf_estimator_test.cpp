@@ -96,12 +96,12 @@ TEST(DprtfEstimator, RecoversFreeFieldRelativeTransferFunction) {
   }
 }
 
-// Bins are solved in groups of SIMD lanes: a bin's DP block must not depend on which other bins
-// share its group or are speech in the same frame, to the last bit, so that the group width chosen
-// for the CPU (DpBlockBatch::kLanes) cannot change the localiser's output. Each bin switches between a plane wave and
-// sensor noise on its own schedule, so groups mix speech and non-speech lanes; every bin of a
-// 63-bin estimator must equal a one-bin estimator fed with that bin alone (the frame-skip rule is
-// disabled so both classify every bin on its own).
+// Bins are solved in groups of SIMD lanes: a bin's DP block must not depend, to the last bit, on
+// which other bins share its group or are speech in the same frame, so that the group width chosen
+// for the CPU (DpBlockBatch::kLanes) cannot change the localiser's output. Each bin switches
+// between a plane wave and sensor noise on its own schedule, so groups mix speech and non-speech
+// lanes; every bin of a 63-bin estimator must equal a one-bin estimator fed with that bin alone
+// (the frame-skip rule is disabled so both classify every bin on its own).
 TEST(DprtfEstimator, BinsOfALaneGroupAreIndependent) {
   std::mt19937 rng(4);
   std::normal_distribution<float> gauss;
