@@ -5,9 +5,11 @@ usage: doa_misses.py SEQ DOA_TXT [--gate DEG] [--from S]
 
 SEQ is a simulated sequence (doa_groundtruth.txt, objects/<id>.txt), DOA_TXT the peaks of
 `doaslam doa SEQ --sources robots -o DOA_TXT`. Every true direction of an audio frame is matched
-to at most one peak of the DOA frame at the same time (within 4 ms), nearest pairs first, within
-the gate (30° by default, as `doaslam eval doa`); frames before --from (1 s) are left out, the
-localiser's warm-up. A robot's direct-path level is taken as its speed over its range (its noise
+to at most one peak of the DOA frame at the same time (within 4 ms), greedily, nearest pairs
+first, within the gate (30° by default). `doaslam eval doa` assigns by the Hungarian method, which
+can match a few more: on the built-in sp1, sp2 and sp4 with --from 0 this finds 41.6, 32.6 and
+35.8 % of the true directions, eval doa 41.9, 33.2 and 35.8 %. Frames before --from (1 s) are
+left out, the localiser's warm-up. A robot's direct-path level is taken as its speed over its range (its noise
 amplitude scales with speed, ALGORITHMS.md §7.4; the direct path falls as 1/r), in dB relative to
 the loudest robot sounding in that frame. Prints Markdown tables; bad input exits with 2 naming
 the file and line. Python standard library only.
@@ -85,7 +87,6 @@ def main():
 
 
 def report(args):
-
     speeds = read_speeds(args.seq)
     truths = collections.defaultdict(list)  # t_s -> [(source id, azimuth_deg, range_m)]
     truth_path = os.path.join(args.seq, 'doa_groundtruth.txt')
@@ -116,7 +117,7 @@ def report(args):
         level_db = {}
         for source, _, range_m in sources:
             times, speed = speeds[source]
-            k = min(max(bisect.bisect_left(times, t_s), 0), len(times) - 1)
+            k = min(bisect.bisect_left(times, t_s), len(times) - 1)
             level_db[source] = 20.0 * math.log10(max(speed[k], 1e-6) / range_m)
         loudest_db = max(level_db.values())
         pairs = sorted((angle_deg(p, az), i, source) for i, p in enumerate(frame_peaks)
@@ -139,8 +140,9 @@ def report(args):
                 hits[key] += source in found
 
     total = sum(count_by_level.values())
-    print(f'{os.path.basename(os.path.normpath(args.seq))}: {100.0 * sum(found_by_level.values()) / total:.1f} % '
-          f'of {total} true directions found (gate {args.gate:g}°)\n')
+    found_share = 100.0 * sum(found_by_level.values()) / total
+    print(f'{os.path.basename(os.path.normpath(args.seq))}: {found_share:.1f} % of {total} true '
+          f'directions found (gate {args.gate:g}°)\n')
     for title, bins, counts, hits in (('level against the loudest', LEVEL_BINS, count_by_level,
                                        found_by_level),
                                       ('nearest other robot', SEPARATION_BINS, count_by_sep,
