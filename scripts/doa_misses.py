@@ -9,10 +9,10 @@ to at most one peak of the DOA frame at the same time (within 4 ms), greedily, n
 first, within the gate (30° by default). `doaslam eval doa` assigns by the Hungarian method, which
 can match a few more: on the built-in sp1, sp2 and sp4 with --from 0 this finds 41.6, 32.6 and
 35.8 % of the true directions, eval doa 41.9, 33.2 and 35.8 %. Frames before --from (1 s) are
-left out, the localiser's warm-up. A robot's direct-path level is taken as its speed over its range (its noise
-amplitude scales with speed, ALGORITHMS.md §7.4; the direct path falls as 1/r), in dB relative to
-the loudest robot sounding in that frame. Prints Markdown tables; bad input exits with 2 naming
-the file and line. Python standard library only.
+left out, the localiser's warm-up. A robot's direct-path level is taken as its speed over its
+range (its noise amplitude scales with speed, ALGORITHMS.md §7.4; the direct path falls as 1/r),
+in dB relative to the loudest robot sounding in that frame. Prints Markdown tables; bad input
+exits with 2 naming the file and line. Python standard library only.
 """
 import argparse
 import bisect
