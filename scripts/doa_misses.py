@@ -1,18 +1,16 @@
 #!/usr/bin/env python3
 """Which sounding robots a localiser finds: detection rate by loudness and by angular crowding.
 
-usage: doa_misses.py SEQ DOA_TXT [--gate DEG] [--from S]
+usage: doa_misses.py SEQ MATCHES_TXT [--from S]
 
-SEQ is a simulated sequence (doa_groundtruth.txt, objects/<id>.txt), DOA_TXT the peaks of
-`doaslam doa SEQ --sources robots -o DOA_TXT`. Every true direction of an audio frame is matched
-to at most one peak of the DOA frame at the same time (within 4 ms), greedily, nearest pairs
-first, within the gate (30° by default). `doaslam eval doa` assigns by the Hungarian method, which
-can match a few more: on the built-in sp1, sp2 and sp4 with --from 0 this finds 41.6, 32.6 and
-35.8 % of the true directions, eval doa 41.9, 33.2 and 35.8 %. Frames before --from (1 s) are
-left out, the localiser's warm-up. A robot's direct-path level is taken as its speed over its
-range (its noise amplitude scales with speed, ALGORITHMS.md §7.4; the direct path falls as 1/r),
-in dB relative to the loudest robot sounding in that frame. Prints Markdown tables; bad input
-exits with 2 naming the file and line. Python standard library only.
+SEQ is a simulated sequence (objects/<id>.txt), MATCHES_TXT every true direction with the peak
+assigned to it, from `doaslam eval doa SEQ doa.txt --matches MATCHES_TXT` on the peaks of
+`doaslam doa SEQ --sources robots -o doa.txt` (one-to-one per frame, Hungarian method, within
+eval's gate). Frames before --from (1 s after the first) are left out, the localiser's warm-up.
+A robot's direct-path level is taken as its speed over its range (its noise amplitude scales
+with speed, ALGORITHMS.md §7.4; the direct path falls as 1/r), in dB relative to the loudest
+robot sounding in that frame. Prints Markdown tables; bad input exits with 2 naming the file and
+line. Python standard library only.
 """
 import argparse
 import bisect
@@ -32,17 +30,20 @@ def fail(message):
     sys.exit(2)
 
 
-def data_rows(path, columns, expected):
-    """The numbers of every data line of PATH (at least COLUMNS of them)."""
+def data_rows(path, columns, expected, missing_last=False):
+    """The numbers of every data line of PATH (at least COLUMNS of them); with MISSING_LAST the
+    last of them may be '-', read as None."""
     with open(path, encoding='utf-8') as f:
         for number, line in enumerate(f, 1):
             if not line.strip() or line.startswith('#'):
                 continue
+            cells = line.split()[:columns]
             try:
-                row = [float(v) for v in line.split()[:columns]]
+                row = [None if missing_last and k == columns - 1 and v == '-' else float(v)
+                       for k, v in enumerate(cells)]
             except ValueError:
                 row = []
-            if len(row) < columns or not all(math.isfinite(v) for v in row):
+            if len(row) < columns or not all(v is None or math.isfinite(v) for v in row):
                 fail(f"{path}:{number}: expected '{expected}'")
             yield row
 
@@ -75,10 +76,9 @@ def angle_deg(a, b):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     parser.add_argument('seq')
-    parser.add_argument('doa_txt')
-    parser.add_argument('--gate', type=float, default=30.0, help='degrees (default 30)')
+    parser.add_argument('matches_txt')
     parser.add_argument('--from', dest='from_s', type=float, default=1.0,
-                        help='seconds after the first audio frame (default 1)')
+                        help='seconds after the first frame (default 1)')
     args = parser.parse_args()
     try:
         report(args)
@@ -88,61 +88,47 @@ def main():
 
 def report(args):
     speeds = read_speeds(args.seq)
-    truths = collections.defaultdict(list)  # t_s -> [(source id, azimuth_deg, range_m)]
-    truth_path = os.path.join(args.seq, 'doa_groundtruth.txt')
-    for t_s, source, azimuth_deg, _, range_m in data_rows(
-            truth_path, 5, 'timestamp source_id azimuth_deg elevation_deg range_m'):
+    frames = collections.defaultdict(list)  # t_s -> [(source id, azimuth_deg, range_m, found)]
+    for t_s, source, azimuth_deg, _, range_m, estimate_deg in data_rows(
+            args.matches_txt, 6,
+            'timestamp source_id azimuth_deg elevation_deg range_m estimate_deg|-', True):
         if int(source) not in speeds or range_m <= 0.0:
-            fail(f'{truth_path}: source {int(source)} at t = {t_s} has no objects/<id>.txt '
-                 f'or a range of {range_m} m')
-        truths[t_s].append((int(source), azimuth_deg, range_m))
-    peaks = collections.defaultdict(list)
-    for t_s, azimuth_deg in data_rows(args.doa_txt, 2, 'timestamp_s azimuth_deg weight'):
-        peaks[t_s].append(azimuth_deg)
-    if not truths:
-        fail(f'{truth_path}: no sounding source')
-    peak_times = sorted(peaks)
-    start_s = min(truths) + args.from_s
+            fail(f'{args.matches_txt}: source {int(source)} at t = {t_s} has no '
+                 f'objects/<id>.txt in {args.seq} or a range of {range_m} m')
+        frames[t_s].append((int(source), azimuth_deg, range_m, estimate_deg is not None))
+    if not frames:
+        fail(f'{args.matches_txt}: no true direction')
+    start_s = min(frames) + args.from_s
 
     found_by_level, count_by_level = collections.Counter(), collections.Counter()
     found_by_sep, count_by_sep = collections.Counter(), collections.Counter()
-    for t_s, sources in truths.items():
+    for t_s, sources in frames.items():
         if t_s < start_s:
             continue
-        j = bisect.bisect_left(peak_times, t_s - 0.004)
-        frame_peaks = []
-        while j < len(peak_times) and peak_times[j] <= t_s + 0.004:
-            frame_peaks += peaks[peak_times[j]]
-            j += 1
         level_db = {}
-        for source, _, range_m in sources:
+        for source, _, range_m, _ in sources:
             times, speed = speeds[source]
             k = min(bisect.bisect_left(times, t_s), len(times) - 1)
             level_db[source] = 20.0 * math.log10(max(speed[k], 1e-6) / range_m)
         loudest_db = max(level_db.values())
-        pairs = sorted((angle_deg(p, az), i, source) for i, p in enumerate(frame_peaks)
-                       for source, az, _ in sources)
-        used, found = set(), set()
-        for distance, i, source in pairs:
-            if distance <= args.gate and i not in used and source not in found:
-                used.add(i)
-                found.add(source)
-        for source, az, _ in sources:
+        for source, az, _, found in sources:
             relative_db = level_db[source] - loudest_db
             level = next(name for name, lo, hi in LEVEL_BINS
                          if (name == 'loudest' and relative_db == 0.0) or lo <= relative_db < hi)
-            others = [angle_deg(az, az2) for s2, az2, _ in sources if s2 != source]
+            others = [angle_deg(az, az2) for s2, az2, _, _ in sources if s2 != source]
             separation = min(others) if others else math.inf
             sep = next(name for name, lo, hi in SEPARATION_BINS if lo <= separation < hi)
             for counts, hits, key in ((count_by_level, found_by_level, level),
                                       (count_by_sep, found_by_sep, sep)):
                 counts[key] += 1
-                hits[key] += source in found
+                hits[key] += found
 
     total = sum(count_by_level.values())
+    if not total:
+        fail(f'{args.matches_txt}: no true direction from {start_s} s on (--from {args.from_s})')
     found_share = 100.0 * sum(found_by_level.values()) / total
     print(f'{os.path.basename(os.path.normpath(args.seq))}: {found_share:.1f} % of {total} true '
-          f'directions found (gate {args.gate:g}°)\n')
+          f'directions found\n')
     for title, bins, counts, hits in (('level against the loudest', LEVEL_BINS, count_by_level,
                                        found_by_level),
                                       ('nearest other robot', SEPARATION_BINS, count_by_sep,

@@ -17,6 +17,7 @@
 #include "doaslam/dataset/doa_estimates.hpp"
 #include "doaslam/dataset/doa_groundtruth.hpp"
 #include "doaslam/dataset/sequence.hpp"
+#include "doaslam/dataset/text_file.hpp"
 #include "doaslam/dataset/trajectory_io.hpp"
 #include "doaslam/eval/doa_metrics.hpp"
 #include "doaslam/eval/trajectory_error.hpp"
@@ -35,6 +36,7 @@ struct EvalArgs {
   double delta = 1.0;
   std::string delta_unit = "s";
   double gate_deg = 30.0;
+  std::string matches;  // eval doa --matches
   bool json = false;
 };
 
@@ -138,6 +140,20 @@ nlohmann::json ToJson(const eval::DoaMetrics& m) {
   return j;
 }
 
+// doa_groundtruth.txt's lines with the estimate assigned to each, "-" where it was missed
+std::string MatchesText(const eval::DoaMetrics& m) {
+  std::string text = "# timestamp source_id azimuth_deg elevation_deg range_m estimate_deg (gate " +
+                     Or(true, m.gate_deg, "%g") + " deg; - = missed)\n";
+  char line[160];
+  for (const auto& [truth, estimate_deg] : m.truth_matches) {
+    std::snprintf(line, sizeof(line), "%.6f %d %.6f %.6f %.6f ", truth.t_s, truth.source_id,
+                  truth.azimuth_deg, truth.elevation_deg, truth.range_m);
+    text += line;
+    text += estimate_deg ? Or(true, *estimate_deg, "%.6f") + "\n" : "-\n";
+  }
+  return text;
+}
+
 void RunDoa(const EvalArgs& args) {
   std::filesystem::path gt_file = args.groundtruth;
   if (std::filesystem::is_directory(gt_file)) gt_file /= "doa_groundtruth.txt";
@@ -152,6 +168,9 @@ void RunDoa(const EvalArgs& args) {
   nlohmann::json json_out;
   for (double gate : gates) {
     const eval::DoaMetrics m = eval::ComputeDoaMetrics(gt, est, {.gate_deg = gate});
+    if (!args.matches.empty() && gate == gates.front()) {
+      dataset::WriteTextFile(args.matches, MatchesText(m));
+    }
     const std::string p = "doa.gate" + Or(true, gate, "%g") + ".";
     if (args.json) {
       json_out["gates"].push_back(ToJson(m));
@@ -232,6 +251,9 @@ void RegisterEvalCommand(CLI::App& app) {
       ->required()->check(CLI::ExistingFile);
   doa->add_option("--gate", doa_args->gate_deg, "assignment gate in degrees (15 is also reported)")
       ->check(CLI::Range(0.001, 180.0));
+  doa->add_option("--matches", doa_args->matches,
+                  "write every ground-truth direction with the estimate assigned to it at --gate "
+                  "(doa_groundtruth.txt's columns and estimate_deg, - where missed)");
   doa->add_flag("--json", doa_args->json, "print one JSON object instead of lines");
   doa->callback([doa_args] { RunDoa(*doa_args); });
 

@@ -114,10 +114,12 @@ DoaMetrics ComputeDoaMetrics(const std::vector<dataset::DoaLabel>& groundtruth,
     for (std::size_t i = 0; i < truths.size(); ++i) {
       ++active[truths[i]->source_id];
       const int j = assignment[i];
+      DoaTruthMatch& match = m.truth_matches.emplace_back(DoaTruthMatch{.truth = *truths[i]});
       if (j >= 0 && cost(static_cast<Eigen::Index>(i), j) < kGatedCost) {
         ++m.matched;
         ++detected[truths[i]->source_id];
         error_sum += cost(static_cast<Eigen::Index>(i), j);
+        match.estimate_deg = est_deg[static_cast<std::size_t>(j)];
       }
     }
     m.truths += truths.size();

@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "doaslam/dataset/image_io.hpp"
+#include "doaslam/dataset/text_file.hpp"
 
 #include "support/cli_run.hpp"
 #include "support/synthetic_sequence.hpp"
@@ -139,6 +140,18 @@ TEST(Cli, EvalDoaReportsBothGatesAndRejectsBadFiles) {
   EXPECT_TRUE(Contains(run.output, "doa.gate30.mae 2.000 deg")) << run.output;
   EXPECT_TRUE(Contains(run.output, "doa.gate15.miss_rate 0.5000")) << run.output;
   EXPECT_TRUE(Contains(run.output, "doa.ospa1 20.667 deg")) << run.output;
+  const auto matches = tmp.Path() / "matches.txt";
+  const CliRun annotated = Doaslam("eval doa " + gt.string() + " " + est.string() +
+                                   " --gate 20 --matches " + matches.string());
+  ASSERT_EQ(annotated.exit_code, 0) << annotated.output;
+  EXPECT_EQ(doaslam::dataset::ReadTextFile(matches),
+            "# timestamp source_id azimuth_deg elevation_deg range_m estimate_deg (gate 20 deg; - "
+            "= missed)\n0.008000 1 179.000000 0.000000 2.000000 -179.000000\n"
+            "0.016000 1 179.000000 0.000000 2.000000 -\n");
+  const CliRun unwritable = Doaslam("eval doa " + gt.string() + " " + est.string() +
+                                    " --matches " + (tmp.Path() / "no/such/m.txt").string());
+  EXPECT_EQ(unwritable.exit_code, 2);
+  EXPECT_TRUE(Contains(unwritable.output, "no/such/m.txt")) << unwritable.output;
   const auto empty = tmp.Write("none.txt", "# nothing detected\n");
   const CliRun none = Doaslam("eval doa " + gt.string() + " " + empty.string());
   ASSERT_EQ(none.exit_code, 0) << none.output;

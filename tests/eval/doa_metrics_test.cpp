@@ -86,6 +86,10 @@ TEST(DoaMetrics, MissFalseAlarmAndWrapAround) {
   EXPECT_NEAR(m.false_alarms_per_s, 2.0 / 0.024, 1e-9);  // span 0.016 s + one 8 ms frame
   EXPECT_NEAR(m.precision, 1.0 / 3.0, 1e-12);
   EXPECT_DOUBLE_EQ(m.detection_probability.at(1), 0.5);
+  // the frame without an active source adds no ground-truth direction
+  ASSERT_EQ(m.truth_matches.size(), 2u);
+  EXPECT_EQ(m.truth_matches[0].estimate_deg, -179.0);
+  EXPECT_FALSE(m.truth_matches[1].estimate_deg.has_value());
   // OSPA p = 1, c = 30: frame 0 -> 2, frame 1 -> min(30, 90) = 30, frame 2 -> c = 30
   EXPECT_NEAR(m.ospa1_deg, (2.0 + 30.0 + 30.0) / 3.0, 1e-9);
 }
@@ -100,10 +104,17 @@ TEST(DoaMetrics, TwoEstimatesCompetingForOneSource) {
   EXPECT_DOUBLE_EQ(m.mae_deg, 2.0);
   EXPECT_DOUBLE_EQ(m.detection_probability.at(1), 1.0);
   EXPECT_DOUBLE_EQ(m.detection_probability.at(2), 0.0);
-  // with a 60 deg gate the optimal assignment gives 20 -> 70 (50 deg) to match both sources
+  ASSERT_EQ(m.truth_matches.size(), 2u);
+  EXPECT_EQ(m.truth_matches[0].truth, gt[0]);
+  EXPECT_EQ(m.truth_matches[0].estimate_deg, 12.0);
+  EXPECT_EQ(m.truth_matches[1].truth, gt[1]);
+  EXPECT_FALSE(m.truth_matches[1].estimate_deg.has_value());
+  // with a 60 deg gate the optimal assignment gives 20 -> 70 (50 deg) to match both sources,
+  // where nearest-first (12 -> 10, then 20 -> 10 taken) would match one
   const DoaMetrics wide = ComputeDoaMetrics(gt, est, {.gate_deg = 60.0});
   EXPECT_EQ(wide.matched, 2u);
   EXPECT_DOUBLE_EQ(wide.mae_deg, (2.0 + 50.0) / 2.0);
+  EXPECT_EQ(wide.truth_matches[1].estimate_deg, 20.0);
   // OSPA p = 2 with c = 30: sqrt((2^2 + 30^2) / 2)
   EXPECT_NEAR(m.ospa2_deg, std::sqrt((4.0 + 900.0) / 2.0), 1e-9);
 }

@@ -16,16 +16,19 @@ def write(path, lines):
         f.write('\n'.join(lines) + '\n')
 
 
-def make_sequence(folder, sources, frames):
-    """sources: {id: (azimuth_deg, range_m, speed_m_s)}; every source sounds in every frame."""
+def make_sequence(folder, sources, frames, found):
+    """sources: {id: (azimuth_deg, range_m, speed_m_s)}, every one sounding in every frame;
+    found(source, k) whether frame k's direction of source has an estimate. Writes the objects
+    and the matches file `doaslam eval doa --matches` would write; returns its path."""
     for source, (_, _, speed) in sources.items():
         write(os.path.join(folder, 'objects', f'{source}.txt'),
               ['# timestamp tx ty tz qx qy qz qw'] +
               [f'{k / 30.0} {speed * k / 30.0} {source} 0.18 0 0 0 1' for k in range(200)])
-    write(os.path.join(folder, 'doa_groundtruth.txt'),
-          ['# timestamp source_id azimuth_deg elevation_deg range_m'] +
-          [f'{HOP_S * k:.3f} {source} {az} 0 {r}' for k in range(1, frames + 1)
-           for source, (az, r, _) in sources.items()])
+    matches = os.path.join(folder, 'matches.txt')
+    write(matches, ['# timestamp source_id azimuth_deg elevation_deg range_m estimate_deg'] +
+          [f'{HOP_S * k:.6f} {source} {az} 0 {r} {az + 1.0 if found(source, k) else "-"}'
+           for k in range(1, frames + 1) for source, (az, r, _) in sources.items()])
+    return matches
 
 
 def run(*args):
@@ -40,14 +43,11 @@ def table_row(output, name):
 class DoaMisses(unittest.TestCase):
     def test_counts_found_directions_by_level_and_separation(self):
         with tempfile.TemporaryDirectory() as folder:
-            # source 2 drives at half the speed of source 1 at the same range: 6.02 dB quieter
-            make_sequence(folder, {1: (0.0, 1.0, 0.5), 2: (90.0, 1.0, 0.25)}, frames=500)
-            doa = os.path.join(folder, 'doa.txt')
-            write(doa, ['# timestamp_s azimuth_deg weight'] +
-                  [f'{HOP_S * k:.3f} 1.0 0.2' for k in range(1, 501)] +
-                  [f'{HOP_S * k:.3f} 95.0 0.05' for k in range(1, 501, 2)] +   # every other frame
-                  [f'{HOP_S * k:.3f} 180.0 0.05' for k in range(1, 501, 5)])  # false alarms
-            result = run(folder, doa)
+            # source 2 drives at half the speed of source 1 at the same range: 6.02 dB quieter;
+            # it is found in odd frames only
+            matches = make_sequence(folder, {1: (0.0, 1.0, 0.5), 2: (90.0, 1.0, 0.25)}, 500,
+                                    lambda source, k: source == 1 or k % 2 == 1)
+            result = run(folder, matches)
             self.assertEqual(result.returncode, 0, result.stderr)
             # frames from 1.008 s on: k = 126..500, 375 frames of two sources
             self.assertEqual(table_row(result.stdout, 'loudest'), ['375', '100.0'])
@@ -55,31 +55,37 @@ class DoaMisses(unittest.TestCase):
             self.assertEqual(table_row(result.stdout, '≥ 60°'), ['750', '74.9'])
             self.assertIn('74.9 % of 750 true directions', result.stdout)
 
-    def test_one_peak_finds_one_of_two_close_sources(self):
+    def test_close_sources_count_as_crowded_and_from_leaves_out_the_warm_up(self):
         with tempfile.TemporaryDirectory() as folder:
-            make_sequence(folder, {1: (0.0, 1.0, 0.3), 2: (10.0, 1.0, 0.3)}, frames=250)
-            doa = os.path.join(folder, 'doa.txt')
-            write(doa, [f'{HOP_S * k:.3f} 5.0 0.2' for k in range(1, 251)])
-            result = run(folder, doa)
+            # 10° apart and equally loud (both count as the loudest); source 2 is found only
+            # in the first 100 frames
+            matches = make_sequence(folder, {1: (0.0, 1.0, 0.3), 2: (10.0, 1.0, 0.3)}, 250,
+                                    lambda source, k: source == 1 or k <= 100)
+            result = run(folder, matches, '--from', '0')
             self.assertEqual(result.returncode, 0, result.stderr)
-            self.assertEqual(table_row(result.stdout, '< 15°'), ['250', '50.0'])
-            # outside the gate nothing is found
-            result = run(folder, doa, '--gate', '4')
-            self.assertEqual(table_row(result.stdout, '< 15°'), ['250', '0.0'])
+            self.assertEqual(table_row(result.stdout, '< 15°'), ['500', '70.0'])
+            self.assertEqual(table_row(result.stdout, 'loudest'), ['500', '70.0'])
+            # from 0.808 s on (k = 101..250) source 2 is never found
+            result = run(folder, matches, '--from', '0.8')
+            self.assertEqual(table_row(result.stdout, '< 15°'), ['300', '50.0'])
+            result = run(folder, matches, '--from', '5')
+            self.assertEqual(result.returncode, 2)
+            self.assertIn('no true direction from 5.008 s on (--from 5.0)', result.stderr)
 
     def test_bad_input_names_the_file_and_line_and_exits_with_2(self):
         with tempfile.TemporaryDirectory() as folder:
-            make_sequence(folder, {1: (0.0, 1.0, 0.3)}, frames=10)
-            doa = os.path.join(folder, 'doa.txt')
-            write(doa, ['# timestamp_s azimuth_deg weight', '0.008 north 0.2'])
-            result = run(folder, doa)
+            matches = make_sequence(folder, {1: (0.0, 1.0, 0.3)}, 10, lambda source, k: True)
+            write(matches, ['# timestamp source_id azimuth_deg elevation_deg range_m estimate_deg',
+                            '0.008 1 0 0 1 north'])
+            result = run(folder, matches)
             self.assertEqual(result.returncode, 2)
-            self.assertIn(f"{doa}:2: expected 'timestamp_s azimuth_deg weight'", result.stderr)
+            self.assertIn(f"{matches}:2: expected 'timestamp source_id azimuth_deg elevation_deg "
+                          "range_m estimate_deg|-'", result.stderr)
             result = run(folder, os.path.join(folder, 'missing.txt'))
             self.assertEqual(result.returncode, 2)
             self.assertIn('missing.txt: No such file or directory', result.stderr)
-            write(os.path.join(folder, 'doa_groundtruth.txt'), ['0.008 7 0 0 1'])
-            result = run(folder, doa)
+            write(matches, ['0.008 7 0 0 1 -'])
+            result = run(folder, matches)
             self.assertEqual(result.returncode, 2)
             self.assertIn('source 7 at t = 0.008 has no objects/<id>.txt', result.stderr)
 

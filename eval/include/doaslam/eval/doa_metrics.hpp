@@ -5,6 +5,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "doaslam/dataset/doa_estimates.hpp"
@@ -17,6 +18,12 @@ struct DoaMetricsOptions {
   double ospa_cutoff_deg = 30.0;   // OSPA cutoff c
   double max_frame_diff_s = 0.004; // ground-truth and estimate frames pair when closer (half a hop)
   void Validate() const;
+};
+
+/// One ground-truth direction of one frame and the estimate the gated assignment gave it.
+struct DoaTruthMatch {
+  dataset::DoaLabel truth;
+  std::optional<double> estimate_deg;  // none: missed
 };
 
 struct DoaMetrics {
@@ -33,6 +40,7 @@ struct DoaMetrics {
   double ospa1_deg = 0.0;          // mean OSPA, p = 1, over frames where either set is non-empty
   double ospa2_deg = 0.0;          // mean OSPA, p = 2
   std::map<int, double> detection_probability;  // per source id: matched frames / active frames
+  std::vector<DoaTruthMatch> truth_matches;      // every ground-truth direction, in frame order
   double duration_s = 0.0;
 };
 
