@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) doaslam authors
-// VO stages at 640x480 on deterministic synthetic inputs: ORB extraction with
-// 1000 features, projection matching, pose-only optimisation, and one full tracked frame; and the
+// VO stages at 640x480 on deterministic synthetic inputs: ORB extraction with 1000 features (and
+// behind a band), projection matching, pose-only optimisation, and one full tracked frame; and the
 // cost of a frame against the number of features and the image size (BM_Scaling*).
 #include <algorithm>
 #include <cmath>
@@ -64,6 +64,26 @@ void BM_OrbExtract1000(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_OrbExtract1000)->Unit(benchmark::kMillisecond);
+
+// behind a full-height band over the left 60 % of the image: the free keypoints alone (Arg 0,
+// MaskedKeypoints::kDrop) or those inside the band as well (Arg 1, kFlag)
+void BM_OrbExtractBehindBand(benchmark::State& state) {
+  const SyntheticRgbd in = MakeInput(0.0);
+  cv::Mat band(in.gray.size(), CV_8UC1, cv::Scalar(0));
+  band.colRange(0, 384).setTo(255);
+  const MaskedKeypoints masked =
+      state.range(0) == 0 ? MaskedKeypoints::kDrop : MaskedKeypoints::kFlag;
+  OrbExtractor extractor;
+  std::size_t keypoints = 0;
+  for (auto _ : state) {
+    OrbFeatures f = extractor.Extract(in.gray, band, masked);
+    keypoints = f.keypoints.size();
+    benchmark::DoNotOptimize(f.descriptors.data);
+  }
+  state.counters["keypoints"] = static_cast<double>(keypoints);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_OrbExtractBehindBand)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_MatchByProjection(benchmark::State& state) {
   const PinholeCamera cam;

@@ -319,7 +319,7 @@ void RunLeaderboard(const LeaderboardArgs& args) {
       results.push_back(Score(tasks[i], runs[i], seq, &ate));
       if (!runs[i].trajectory.empty()) section.estimates.push_back({tasks[i].method.Name(), runs[i].trajectory});
       if (ate) section.ate.push_back({tasks[i].method.Name(), *ate});
-      const bool main_method = tasks[i].method.mask == MaskSource::kAdaptiveZones && tasks[i].method.doa == DoaMethod::kDprtf;
+      const bool main_method = tasks[i].method == MethodSpec{.mask = MaskSource::kAdaptiveZones};
       if ((main_method || !section.doa) && runs[i].weights) {
         section.doa = runs[i].weights;
         section.doa_method = ToString(tasks[i].method.doa);

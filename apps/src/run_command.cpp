@@ -151,7 +151,9 @@ void RegisterRunCommand(CLI::App& app) {
   cmd->add_option("SEQ", args->seq, "Sequence folder (doaslam format or plain TUM RGB-D)")->required();
   cmd->add_option("--method", args->method,
                   "vo, vo+doa, doaslam, doaslam+depth, vo+oracle, or vo+doa:<srp-phat|music|"
-                  "normmusic|gcc-phat> (zone methods take any DOA localiser after ':')");
+                  "normmusic|gcc-phat> (zone methods take any DOA localiser after ':'); a masked "
+                  "method with '+confirmed' (doaslam+confirmed) still matches map points that "
+                  "two keyframes confirmed inside its mask");
   cmd->add_option("-o,--output", args->output, "TUM trajectory to write (camera-to-world)");
   cmd->add_option("--stats", args->stats, "CSV of per-frame state, counts and stage times");
   cmd->add_option("--calibration", args->calibration, "calibration.yaml to use instead of the folder's")

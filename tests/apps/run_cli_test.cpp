@@ -67,6 +67,10 @@ TEST(RunCli, UnknownMethodIsBadUsage) {
   const CliRun run = Doaslam("run " + kTumSlice.string() + " --method orbslam");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_TRUE(Contains(run.output, "--method: unknown method 'orbslam' (known: vo, vo+doa, doaslam")) << run.output;
+  const CliRun unmasked = Doaslam("run " + kTumSlice.string() + " --method vo+confirmed");
+  EXPECT_EQ(unmasked.exit_code, 2);
+  EXPECT_TRUE(Contains(unmasked.output, "method 'vo+confirmed': 'vo' has no mask for '+confirmed'"))
+      << unmasked.output;
 }
 
 TEST(RunCli, SourceRadiusOutsideItsRangeIsBadInput) {

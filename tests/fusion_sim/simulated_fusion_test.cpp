@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -37,6 +38,7 @@ struct Runs {
   apps::RunOutput vo;
   apps::RunOutput doaslam;
   apps::RunOutput doaslam_depth;
+  std::optional<apps::RunOutput> doaslam_confirmed;  // with RunScenario(..., confirmed = true)
   Trajectory groundtruth;
 };
 
@@ -52,14 +54,19 @@ dataset::Sequence Simulate(const TempDir& dir, const std::string& name, double d
   return dataset::Sequence::Open(dir.Path() / name);
 }
 
-// simulates the scenario at `duration_s` and the test's size, then runs the three methods on it
-Runs RunScenario(const std::string& name, double duration_s = kDuration_s) {
+// simulates the scenario at `duration_s` and the test's size, then runs the three methods on it,
+// and doaslam+confirmed when asked
+Runs RunScenario(const std::string& name, double duration_s = kDuration_s, bool confirmed = false) {
   TempDir dir;
   const auto seq = Simulate(dir, name, duration_s);
-  return {.vo = apps::RunOnSequence(seq, {.method = ParseMethod("vo")}),
-          .doaslam = apps::RunOnSequence(seq, {.method = ParseMethod("doaslam")}),
-          .doaslam_depth = apps::RunOnSequence(seq, {.method = ParseMethod("doaslam+depth")}),
-          .groundtruth = *seq.GroundTruth()};
+  Runs runs{.vo = apps::RunOnSequence(seq, {.method = ParseMethod("vo")}),
+            .doaslam = apps::RunOnSequence(seq, {.method = ParseMethod("doaslam")}),
+            .doaslam_depth = apps::RunOnSequence(seq, {.method = ParseMethod("doaslam+depth")}),
+            .groundtruth = *seq.GroundTruth()};
+  if (confirmed) {
+    runs.doaslam_confirmed = apps::RunOnSequence(seq, {.method = ParseMethod("doaslam+confirmed")});
+  }
+  return runs;
 }
 
 double Ate_m(const Runs& runs, const apps::RunOutput& out) {
@@ -104,15 +111,19 @@ TEST_P(SimulatedFusionTest, ZonesCoverSoundingRobotsAndCutTheirInliersToAQuarter
 // robots (0.084 m over these 10 s); the zones keep it near the ground truth although the localiser
 // hears only about one robot per frame (zone recall ~60 %: the >= 80 % claim is tested on mo1/mo3).
 TEST(SimulatedFusion, ZonesStopFiveRobotsDraggingAStaticObserver) {
-  const Runs runs = RunScenario("sp4");
+  const Runs runs = RunScenario("sp4", kDuration_s, true);
   const double vo_ate_m = Ate_m(runs, runs.vo), doaslam_ate_m = Ate_m(runs, runs.doaslam);
   const double depth_ate_m = Ate_m(runs, runs.doaslam_depth);
-  std::printf("sp4 ATE RMSE: vo %.4f m, doaslam %.4f m, doaslam+depth %.4f m\n", vo_ate_m,
-              doaslam_ate_m, depth_ate_m);
+  const double confirmed_ate_m = Ate_m(runs, *runs.doaslam_confirmed);
+  std::printf("sp4 ATE RMSE: vo %.4f m, doaslam %.4f m, doaslam+depth %.4f m, doaslam+confirmed "
+              "%.4f m\n", vo_ate_m, doaslam_ate_m, depth_ate_m, confirmed_ate_m);
   EXPECT_GT(vo_ate_m, 0.02) << "the robots should drag plain VO";
   EXPECT_LE(doaslam_ate_m, vo_ate_m / 3.0);
   EXPECT_LE(depth_ate_m, vo_ate_m / 3.0);
   EXPECT_LT(InlierShareOnMoving(runs.doaslam), InlierShareOnMoving(runs.vo));
+  // the background the bands cover still constrains the pose where the map confirmed it
+  EXPECT_LE(confirmed_ate_m, vo_ate_m / 3.0);
+  EXPECT_GT(runs.doaslam_confirmed->inliers_counted, runs.doaslam.inliers_counted);
 }
 
 // mo4 at full length: from 12.5 s on the AGV passes so close under the camera that only its top

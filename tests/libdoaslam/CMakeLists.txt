@@ -17,6 +17,7 @@ doaslam_add_test(MODULE core
     fusion/zone_masker_test.cpp
     geometry/pinhole_camera_test.cpp
     vo/local_ba_test.cpp
+    vo/local_map_test.cpp
     vo/orb_extractor_test.cpp
     vo/pnp_ransac_test.cpp
     vo/pose_optimizer_test.cpp

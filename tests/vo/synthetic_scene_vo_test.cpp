@@ -116,6 +116,42 @@ TEST(SyntheticSceneVo, InitialisesOnTheFirstImageBehindAWideMask) {
   EXPECT_EQ(strict.results.front().state, TrackingState::kNotInitialised);
 }
 
+// A band over the left 75 % of the view appears after 20 frames that saw everything. Dropping
+// its keypoints leaves a quarter of the view; with MaskedKeypoints::kFlag the keypoints inside
+// still match the points two keyframes confirmed, so the static scene behind the band keeps
+// constraining the pose (ALGORITHMS.md §6.7).
+TEST(SyntheticSceneVo, ConfirmedPointsInsideABandStillConstrainThePose) {
+  cv::Mat band(480, 640, CV_8UC1, cv::Scalar(0));
+  band.colRange(0, 480).setTo(255);
+  const cv::Mat none;
+  const auto mask_of_frame = [&](int k) { return k < 20 ? none : band; };
+  const VoRun drop = RunVoMasked(mask_of_frame);
+  const VoRun flag =
+      RunVoMasked(mask_of_frame, RgbdOdometryOptions{.masked_keypoints = MaskedKeypoints::kFlag});
+  const auto inliers_after_20 = [&](const VoRun& run, bool in_band) {
+    std::size_t n = 0;
+    for (std::size_t k = 20; k < run.results.size(); ++k) {
+      for (const auto& px : run.results[k].inlier_px) {
+        n += (band.at<uchar>(cvRound(px.y), cvRound(px.x)) != 0) == in_band ? 1 : 0;
+      }
+    }
+    return n;
+  };
+  const double drop_ate_m = eval::ComputeAte(drop.truth, drop.estimate).translation_m.rmse;
+  const double flag_ate_m = eval::ComputeAte(flag.truth, flag.estimate).translation_m.rmse;
+  std::printf("band after 20 frames: inliers in it %zu (drop %zu), outside %zu (drop %zu); ATE "
+              "RMSE %.5f m (drop %.5f m)\n", inliers_after_20(flag, true),
+              inliers_after_20(drop, true), inliers_after_20(flag, false),
+              inliers_after_20(drop, false), flag_ate_m, drop_ate_m);
+  EXPECT_EQ(inliers_after_20(drop, true), 0u);
+  // 6672 in the band against 11175 outside (2026-12-20)
+  EXPECT_GT(static_cast<double>(inliers_after_20(flag, true)),
+            0.4 * static_cast<double>(inliers_after_20(flag, false)));
+  for (const auto& r : flag.results) EXPECT_NE(r.state, TrackingState::kLost) << r.t_s;
+  EXPECT_LE(flag_ate_m, 0.01);
+  EXPECT_LT(flag_ate_m, drop_ate_m);  // 0.0036 against 0.0051 m
+}
+
 // A sound zone that jumps from one robot to another leaves the odometry a different part of the
 // view from one frame to the next: after 10 frames that see everything, the exclusion mask swaps
 // every 15 frames between the left and the right 60 % of the image, so the new frame shares no

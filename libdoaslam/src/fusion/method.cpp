@@ -2,6 +2,8 @@
 // Copyright (c) doaslam authors
 #include "doaslam/fusion/method.hpp"
 
+#include <string_view>
+
 #include "doaslam/error.hpp"
 
 namespace doaslam {
@@ -12,6 +14,7 @@ struct Base {
   const char* name;
   MaskSource mask;
 };
+constexpr std::string_view kConfirmed = "+confirmed";
 constexpr Base kBases[] = {{"vo", MaskSource::kNone},
                            {"vo+doa", MaskSource::kFixedZones},
                            {"doaslam", MaskSource::kAdaptiveZones},
@@ -19,8 +22,9 @@ constexpr Base kBases[] = {{"vo", MaskSource::kNone},
                            {"vo+oracle", MaskSource::kOracle}};
 
 std::string Known() {
-  return "vo, vo+doa, doaslam, doaslam+depth, vo+oracle; zone methods take ':<doa method>' "
-         "(dprtf, srp-phat, gcc-phat, music, normmusic), e.g. vo+doa:srp-phat";
+  return "vo, vo+doa, doaslam, doaslam+depth, vo+oracle; masked methods take '+confirmed', zone "
+         "methods ':<doa method>' (dprtf, srp-phat, gcc-phat, music, normmusic), e.g. "
+         "doaslam+confirmed, vo+doa:srp-phat";
 }
 
 }  // namespace
@@ -35,16 +39,22 @@ std::string MethodSpec::Name() const {
   for (const auto& b : kBases) {
     if (b.mask == mask) name = b.name;
   }
+  if (confirmed && mask != MaskSource::kNone) name += kConfirmed;
   if (UsesDoa() && doa != DoaMethod::kDprtf) name += ":" + ToString(doa);
   return name;
 }
 
 MethodSpec ParseMethod(const std::string& name) {
   const auto colon = name.find(':');
-  const std::string base = name.substr(0, colon);
+  std::string base = name.substr(0, colon);
+  const bool confirmed = base.ends_with(kConfirmed);
+  if (confirmed) base.resize(base.size() - kConfirmed.size());
   for (const auto& b : kBases) {
     if (base != b.name) continue;
-    MethodSpec spec{.mask = b.mask};
+    MethodSpec spec{.mask = b.mask, .confirmed = confirmed};
+    if (confirmed && spec.mask == MaskSource::kNone) {
+      throw InputError("method '" + name + "': '" + base + "' has no mask for '+confirmed'");
+    }
     if (colon != std::string::npos) {
       if (!spec.UsesDoa()) {
         throw InputError("method '" + name + "': '" + base + "' uses no DOA localiser");

@@ -60,6 +60,8 @@ FusionPipeline::FusionPipeline(const MethodSpec& method, const PinholeCamera& ca
     options_.zones.max_band_fraction = 1.0;
   }
   options_.zones.depth_refined = method.mask == MaskSource::kDepthZones;
+  options_.odometry.masked_keypoints =
+      method.confirmed ? vo::MaskedKeypoints::kFlag : vo::MaskedKeypoints::kDrop;
   options_.Validate();
   camera_.Validate();
   if (method.UsesDoa() && !array_) {

@@ -118,6 +118,7 @@ Frame MakeFrame(OrbFeatures features, const cv::Mat& depth_m, const PinholeCamer
     }
   }
   f.keypoints = std::move(features.keypoints);
+  f.in_mask = std::move(features.in_mask);
   return f;
 }
 

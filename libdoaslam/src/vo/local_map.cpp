@@ -32,10 +32,10 @@ void LocalMap::AddKeyframe(Keyframe kf, const PinholeCamera& camera,
   }
 
   // new points from depth, nearest first: all close ones, at least min_new_points (§6.5 of
-  // ALGORITHMS.md)
+  // ALGORITHMS.md); none from keypoints in the exclusion mask
   std::vector<std::size_t> order;
   for (std::size_t i = 0; i < n; ++i) {
-    if (k.frame.depth_m[i] > 0.0) order.push_back(i);
+    if (k.frame.depth_m[i] > 0.0 && !k.frame.in_mask[i]) order.push_back(i);
   }
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return k.frame.depth_m[a] < k.frame.depth_m[b];

@@ -126,8 +126,8 @@ float OrbExtractor::Orientation(const cv::Mat& image, cv::Point2f pt) const {
   return angle >= 360.f ? angle - 360.f : angle;
 }
 
-std::vector<cv::KeyPoint> OrbExtractor::DetectLevel(int level,
-                                                    const cv::Mat& exclusion_mask) const {
+std::vector<cv::KeyPoint> OrbExtractor::DetectLevel(int level, const cv::Mat& exclusion_mask,
+                                                    std::vector<cv::KeyPoint>* masked) const {
   const cv::Mat& image = pyramid_[static_cast<std::size_t>(level)];
   const double scale = scales_[static_cast<std::size_t>(level)];
   const int x_min = kMinBorder - kFastRadius;
@@ -144,6 +144,7 @@ std::vector<cv::KeyPoint> OrbExtractor::DetectLevel(int level,
   const int cell_w = (width + cols - 1) / cols;
   const int cell_h = (height + rows - 1) / rows;
   std::vector<cv::KeyPoint> candidates;
+  std::vector<cv::KeyPoint> masked_candidates;
   std::vector<cv::KeyPoint> cell_kps;
   for (int r = 0; r < rows; ++r) {
     const int y0 = y_min + r * cell_h;
@@ -161,15 +162,17 @@ std::vector<cv::KeyPoint> OrbExtractor::DetectLevel(int level,
         kp.pt.x += static_cast<float>(x0);
         kp.pt.y += static_cast<float>(y0);
         // the exclusion mask applies before spreading, so masked areas do not use up the budget
+        bool inside = false;
         if (!exclusion_mask.empty()) {
           const cv::Point2f p0 = ToLevel0(kp.pt, scale);
           const int u = std::clamp(cvRound(p0.x), 0, exclusion_mask.cols - 1);
           const int v = std::clamp(cvRound(p0.y), 0, exclusion_mask.rows - 1);
-          if (exclusion_mask.at<uchar>(v, u) != 0) continue;
+          inside = exclusion_mask.at<uchar>(v, u) != 0;
+          if (inside && masked == nullptr) continue;
         }
         // rank by cornerness: FAST also fires along curved edges, which match imprecisely
         kp.response = HarrisResponse(image, kp.pt);
-        candidates.push_back(kp);
+        (inside ? masked_candidates : candidates).push_back(kp);
       }
     }
   }
@@ -177,17 +180,25 @@ std::vector<cv::KeyPoint> OrbExtractor::DetectLevel(int level,
   const cv::Rect2f area(static_cast<float>(kMinBorder), static_cast<float>(kMinBorder),
                         static_cast<float>(image.cols - 2 * kMinBorder),
                         static_cast<float>(image.rows - 2 * kMinBorder));
-  std::vector<cv::KeyPoint> kept = detail::QuadtreeSpread(
-      candidates, area, features_per_level_[static_cast<std::size_t>(level)]);
-  for (auto& kp : kept) {
-    kp.angle = Orientation(image, kp.pt);
-    kp.octave = level;
-    kp.size = static_cast<float>(kPatchSize * scale);
+  const int budget = features_per_level_[static_cast<std::size_t>(level)];
+  const auto finish = [&](std::vector<cv::KeyPoint>& kps) {
+    for (auto& kp : kps) {
+      kp.angle = Orientation(image, kp.pt);
+      kp.octave = level;
+      kp.size = static_cast<float>(kPatchSize * scale);
+    }
+  };
+  if (masked != nullptr) {
+    *masked = detail::QuadtreeSpread(masked_candidates, area, budget);
+    finish(*masked);
   }
+  std::vector<cv::KeyPoint> kept = detail::QuadtreeSpread(candidates, area, budget);
+  finish(kept);
   return kept;
 }
 
-OrbFeatures OrbExtractor::Extract(const cv::Mat& gray, const cv::Mat& exclusion_mask) {
+OrbFeatures OrbExtractor::Extract(const cv::Mat& gray, const cv::Mat& exclusion_mask,
+                                  MaskedKeypoints masked) {
   if (gray.empty() || gray.type() != CV_8UC1) {
     throw InputError("OrbExtractor::Extract: the image must be a non-empty CV_8UC1 image");
   }
@@ -205,12 +216,13 @@ OrbFeatures OrbExtractor::Extract(const cv::Mat& gray, const cv::Mat& exclusion_
   }
 
   // keypoints per level in level-0 coordinates; class_id tracks them through cv::ORB::compute
+  // (the masked ones, with kFlag, after all free ones)
   OrbFeatures out;
   std::vector<cv::KeyPoint> all;
   std::vector<cv::KeyPoint> computed;
-  for (int l = 0; l < options_.num_levels; ++l) {
-    std::vector<cv::KeyPoint> kps = DetectLevel(l, exclusion_mask);
-    const auto scale = static_cast<float>(scales_[static_cast<std::size_t>(l)]);
+  std::vector<std::vector<cv::KeyPoint>> masked_levels(static_cast<std::size_t>(options_.num_levels));
+  const auto add = [&](std::vector<cv::KeyPoint>& kps, int level) {
+    const auto scale = static_cast<float>(scales_[static_cast<std::size_t>(level)]);
     for (auto& kp : kps) {
       // cv::ORB::compute expects level coordinates times the scale
       kp.class_id = static_cast<int>(all.size());
@@ -220,7 +232,15 @@ OrbFeatures OrbExtractor::Extract(const cv::Mat& gray, const cv::Mat& exclusion_
       kp.pt = ToLevel0(kp.pt, scale);
       all.push_back(kp);
     }
+  };
+  const bool flag = masked == MaskedKeypoints::kFlag && !exclusion_mask.empty();
+  for (int l = 0; l < options_.num_levels; ++l) {
+    std::vector<cv::KeyPoint> kps =
+        DetectLevel(l, exclusion_mask, flag ? &masked_levels[static_cast<std::size_t>(l)] : nullptr);
+    add(kps, l);
   }
+  const std::size_t num_free = all.size();
+  for (int l = 0; l < options_.num_levels; ++l) add(masked_levels[static_cast<std::size_t>(l)], l);
   if (all.empty()) {
     out.descriptors = cv::Mat(0, 32, CV_8U);
     return out;
@@ -241,6 +261,7 @@ OrbFeatures OrbExtractor::Extract(const cv::Mat& gray, const cv::Mat& exclusion_
     descriptors.row(row_of[k]).copyTo(out.descriptors.row(dst));
     out.keypoints.push_back(all[k]);
     out.keypoints.back().class_id = -1;
+    out.in_mask.push_back(k >= num_free);
   }
   return out;
 }

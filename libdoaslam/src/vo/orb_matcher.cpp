@@ -23,10 +23,12 @@ int MatchByProjection(const Frame& frame, const std::vector<ProjectedPoint>& poi
     int best_idx = -1;
     int best_level = -1;
     int second_level = -1;
+    const bool unconfirmed = p.observations < options.min_observations_in_mask;
     for (int k : cands) {
       const auto ku = static_cast<std::size_t>(k);
       // keypoints matched before this call keep their point
       if (point_of_kp[ku] >= 0 && best_dist_of_kp[ku] == std::numeric_limits<int>::max()) continue;
+      if (unconfirmed && frame.in_mask[ku]) continue;
       // the virtual-right coordinate must agree as well when both sides have depth
       if (p.u_right >= 0.0 && frame.u_right[ku] >= 0.0 &&
           std::abs(p.u_right - frame.u_right[ku]) > p.radius_px) {

@@ -59,6 +59,7 @@ void RgbdOdometryOptions::Validate() const {
   DOASLAM_CHECK_OPTION(kOwner, pnp_reprojection_px, pnp_reprojection_px > 0);
   DOASLAM_CHECK_OPTION(kOwner, pnp_iterations, pnp_iterations >= 1);
   DOASLAM_CHECK_OPTION(kOwner, min_fallback_matches, min_fallback_matches >= 6);
+  DOASLAM_CHECK_OPTION(kOwner, confirmed_observations, confirmed_observations >= 1);
 }
 
 RgbdOdometry::RgbdOdometry(const PinholeCamera& camera, const RgbdOdometryOptions& options)
@@ -87,9 +88,11 @@ FrameResult RgbdOdometry::Track(const cv::Mat& image, const cv::Mat& depth_m, do
 
   FrameResult result;
   result.t_s = t_s;
-  Frame frame = MakeFrame(extractor_.Extract(gray, exclusion_mask), depth_m, camera_, bf_, t_s);
+  Frame frame = MakeFrame(extractor_.Extract(gray, exclusion_mask, options_.masked_keypoints),
+                          depth_m, camera_, bf_, t_s);
   const auto t1 = Clock::now();
-  result.stats.features = static_cast<int>(frame.Size());
+  result.stats.features =
+      static_cast<int>(std::count(frame.in_mask.begin(), frame.in_mask.end(), false));
   result.stats.extract_ms = Ms(t0, t1);
 
   // initialisation: the first frame with enough features with depth is the world frame
@@ -98,7 +101,9 @@ FrameResult RgbdOdometry::Track(const cv::Mat& image, const cv::Mat& depth_m, do
   if (!initialised_) {
     result.state = TrackingState::kNotInitialised;
     int with_depth = 0;
-    for (double z : frame.depth_m) with_depth += z > 0.0 ? 1 : 0;
+    for (std::size_t i = 0; i < frame.Size(); ++i) {
+      with_depth += frame.depth_m[i] > 0.0 && !frame.in_mask[i] ? 1 : 0;
+    }
     const double free_share =
         exclusion_mask.empty() ? 1.0 : 1.0 - cv::countNonZero(exclusion_mask) / static_cast<double>(size.area());
     const int needed = static_cast<int>(std::ceil(std::max(free_share, 0.2) * options_.min_init_features));
@@ -186,6 +191,7 @@ bool RgbdOdometry::NeedKeyframe(const Frame& frame, const Tracked& tracked) cons
   int untracked_close = 0;
   for (std::size_t i = 0; i < frame.Size(); ++i) {
     if (frame.depth_m[i] <= 0.0 || frame.depth_m[i] >= options_.close_depth_m) continue;
+    if (frame.in_mask[i] && tracked.point_of_kp[i] < 0) continue;  // could make no point
     if (tracked.point_of_kp[i] >= 0) {
       ++tracked_close;
     } else {

@@ -101,11 +101,14 @@ bool RgbdOdometry::TrackMotionModel(const Frame& frame, Tracked& tracked) const 
     const int level = last_frame_.octave[k];
     projected.push_back({id, uv, u_right, level,
                          options_.motion_radius_px * scales[static_cast<std::size_t>(level)],
-                         &p.descriptor});
+                         &p.descriptor, p.observations.size()});
   }
   // no ratio test for the motion model (ratio 1 never rejects), ALGORITHMS.md §6.3
-  const ProjectionMatchOptions match{
-      .max_distance = 100, .ratio = 1.0, .levels_below = 1, .levels_above = 1};
+  const ProjectionMatchOptions match{.max_distance = 100,
+                                     .ratio = 1.0,
+                                     .levels_below = 1,
+                                     .levels_above = 1,
+                                     .min_observations_in_mask = ConfirmedObservations()};
   tracked.point_of_kp.assign(frame.Size(), -1);
   int n = MatchByProjection(frame, projected, match, tracked.point_of_kp);
   if (n < options_.min_motion_matches) {
@@ -160,7 +163,12 @@ bool RgbdOdometry::TrackByDescriptors(const Frame& frame,
   if (static_cast<int>(pairs.size()) < options_.min_fallback_matches) return false;
 
   std::vector<std::pair<int, int>> kp_point;
-  for (const auto& [q, t] : pairs) kp_point.emplace_back(q, point_ids[static_cast<std::size_t>(t)]);
+  for (const auto& [q, t] : pairs) {
+    const int id = point_ids[static_cast<std::size_t>(t)];
+    const bool confirmed =
+        map_.Points()[static_cast<std::size_t>(id)].observations.size() >= ConfirmedObservations();
+    if (!frame.in_mask[static_cast<std::size_t>(q)] || confirmed) kp_point.emplace_back(q, id);
+  }
   if (!SolvePnp(frame, kp_point, tracked)) return false;
   return Optimize(frame, tracked) >= options_.min_pose_inliers;
 }
@@ -198,11 +206,14 @@ bool RgbdOdometry::TrackLocalMap(const Frame& frame, Tracked& tracked) {
                    n_levels - 1);
     ++p.visible;
     const double r = (view_cos > 0.998 ? 2.5 : 4.0) * options_.local_radius_px;
-    projected.push_back({id, uv, u_right, level,
-                         r * scales[static_cast<std::size_t>(level)], &p.descriptor});
+    projected.push_back({id, uv, u_right, level, r * scales[static_cast<std::size_t>(level)],
+                         &p.descriptor, p.observations.size()});
   }
-  const ProjectionMatchOptions match{
-      .max_distance = 100, .ratio = 0.8, .levels_below = 1, .levels_above = 0};
+  const ProjectionMatchOptions match{.max_distance = 100,
+                                     .ratio = 0.8,
+                                     .levels_below = 1,
+                                     .levels_above = 0,
+                                     .min_observations_in_mask = ConfirmedObservations()};
   MatchByProjection(frame, projected, match, tracked.point_of_kp);
   const int inliers = Optimize(frame, tracked);
   for (int id : tracked.point_of_kp) {

@@ -29,6 +29,14 @@ TEST(MethodSpec, NamesRoundTripAndBadNamesAreExplained) {
   EXPECT_EQ(ParseMethod("doaslam").mask, MaskSource::kAdaptiveZones);
   EXPECT_TRUE(ParseMethod("doaslam+depth").UsesDoa());
   EXPECT_FALSE(ParseMethod("vo+oracle").UsesDoa());
+  const MethodSpec confirmed = ParseMethod("vo+doa+confirmed:music");
+  EXPECT_EQ(confirmed, (MethodSpec{.mask = MaskSource::kFixedZones, .doa = DoaMethod::kMusic,
+                                   .confirmed = true}));
+  EXPECT_EQ(confirmed.Name(), "vo+doa+confirmed:music");
+  EXPECT_EQ(ParseMethod("vo+oracle+confirmed").Name(), "vo+oracle+confirmed");
+  EXPECT_FALSE(ParseMethod("doaslam").confirmed);
+  ExpectErrorContaining<InputError>([] { ParseMethod("vo+confirmed"); },
+                                    {"method 'vo+confirmed': 'vo' has no mask for '+confirmed'"});
   ExpectErrorContaining<InputError>([] { ParseMethod("orbslam"); },
                                     {"unknown method 'orbslam'", "doaslam+depth"});
   ExpectErrorContaining<InputError>([] { ParseMethod("vo:music"); },

@@ -31,6 +31,7 @@ Keyframe Observe(int id, const Eigen::Isometry3d& cam_from_world,
     kf.frame.u_right.push_back(uv.x() - kBf / pc.z());
     kf.frame.descriptors.push_back({});
     kf.frame.octave.push_back(0);
+    kf.frame.in_mask.push_back(false);
   }
   return kf;
 }

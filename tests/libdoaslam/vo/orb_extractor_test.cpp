@@ -2,6 +2,7 @@
 // Copyright (c) doaslam authors
 #include "doaslam/vo/orb_extractor.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -70,6 +71,59 @@ TEST(OrbExtractor, NoKeypointInsideTheExclusionMask) {
   EXPECT_GE(f.keypoints.size(), 900u);  // the budget goes to the unmasked area
   for (const auto& kp : f.keypoints) {
     EXPECT_EQ(mask.at<uchar>(cvRound(kp.pt.y), cvRound(kp.pt.x)), 0) << kp.pt;
+  }
+}
+
+// kFlag keeps the free keypoints of kDrop, in order, and adds ones inside the mask, spread over it
+// with their own budget (ALGORITHMS.md §6.1)
+TEST(OrbExtractor, FlaggedMaskedKeypointsFollowTheFreeOnes) {
+  OrbExtractor extractor;
+  cv::Mat mask(480, 640, CV_8UC1, cv::Scalar(0));
+  mask.colRange(0, 320).setTo(255);
+  const cv::Mat image = TestImage(3);
+  const OrbFeatures drop = extractor.Extract(image, mask);
+  const OrbFeatures flag = extractor.Extract(image, mask, MaskedKeypoints::kFlag);
+  ASSERT_EQ(drop.in_mask.size(), drop.keypoints.size());
+  ASSERT_EQ(flag.in_mask.size(), flag.keypoints.size());
+  EXPECT_EQ(std::count(drop.in_mask.begin(), drop.in_mask.end(), true), 0);
+  ASSERT_GE(flag.keypoints.size(), drop.keypoints.size() + 900u);
+  for (std::size_t i = 0; i < flag.keypoints.size(); ++i) {
+    const cv::KeyPoint& kp = flag.keypoints[i];
+    const bool inside = mask.at<uchar>(cvRound(kp.pt.y), cvRound(kp.pt.x)) != 0;
+    EXPECT_EQ(flag.in_mask[i], i >= drop.keypoints.size()) << i;
+    EXPECT_EQ(inside, flag.in_mask[i]) << kp.pt;
+    if (i < drop.keypoints.size()) {
+      EXPECT_EQ(kp.pt, drop.keypoints[i].pt);
+      EXPECT_EQ(kp.octave, drop.keypoints[i].octave);
+      EXPECT_EQ(cv::norm(flag.descriptors.row(static_cast<int>(i)),
+                         drop.descriptors.row(static_cast<int>(i)), cv::NORM_HAMMING),
+                0.0);
+    }
+  }
+  // without a mask kFlag changes nothing
+  EXPECT_EQ(extractor.Extract(image, cv::Mat(), MaskedKeypoints::kFlag).keypoints.size(),
+            extractor.Extract(image).keypoints.size());
+}
+
+// A keypoint in the mask matches a map point only when enough keyframes observed the point
+TEST(MatchByProjection, MaskedKeypointsMatchOnlyConfirmedPoints) {
+  const PinholeCamera cam;
+  OrbFeatures features;
+  features.keypoints = {cv::KeyPoint(100.f, 100.f, 31.f), cv::KeyPoint(300.f, 100.f, 31.f)};
+  features.descriptors = cv::Mat::zeros(2, 32, CV_8U);
+  features.in_mask = {true, false};
+  const Frame frame = MakeFrame(features, cv::Mat::zeros(480, 640, CV_32F), cam, 40.0, 0.0);
+  const Descriptor zero{};
+  for (std::size_t observations : {1u, 2u}) {
+    const std::vector<ProjectedPoint> points = {
+        {.point_id = 7, .uv = {100.0, 100.0}, .descriptor = &zero, .observations = observations},
+        {.point_id = 8, .uv = {300.0, 100.0}, .descriptor = &zero, .observations = observations}};
+    std::vector<int> point_of_kp(2, -1);
+    const int matched =
+        MatchByProjection(frame, points, {.min_observations_in_mask = 2}, point_of_kp);
+    EXPECT_EQ(matched, observations == 2 ? 2 : 1);
+    EXPECT_EQ(point_of_kp[0], observations == 2 ? 7 : -1);
+    EXPECT_EQ(point_of_kp[1], 8);
   }
 }
 

@@ -22,10 +22,14 @@ enum class MaskSource {
 struct MethodSpec {
   MaskSource mask = MaskSource::kNone;
   DoaMethod doa = DoaMethod::kDprtf;  // localiser feeding the zones (ignored without zones)
+  // "+confirmed": keypoints in the mask still match map points that two keyframes observed
+  // (vo::MaskedKeypoints::kFlag, ALGORITHMS.md §6.7); without it the mask drops them
+  bool confirmed = false;
 
   bool UsesDoa() const;
-  /// "vo", "vo+doa", "doaslam", "doaslam+depth", "vo+oracle"; with a non-default localiser the
-  /// name gains ":<localiser>", e.g. "vo+doa:srp-phat".
+  /// "vo", "vo+doa", "doaslam", "doaslam+depth", "vo+oracle"; a masked method with `confirmed`
+  /// gains "+confirmed", one with a non-default localiser ":<localiser>", e.g.
+  /// "vo+doa+confirmed:srp-phat".
   std::string Name() const;
   bool operator==(const MethodSpec&) const = default;
 };

@@ -29,6 +29,8 @@ struct Frame {
   std::vector<double> u_right;          // virtual right u = u - bf/z, or -1
   std::vector<Descriptor> descriptors;  // one per keypoint
   std::vector<int> octave;              // pyramid level per keypoint
+  std::vector<bool> in_mask;            // inside the exclusion mask (MaskedKeypoints::kFlag):
+                                        // matches confirmed map points only, makes none
 
   std::size_t Size() const { return keypoints.size(); }
   /// Keypoints whose undistorted pixel lies within `radius_px` of (u, v) and whose level is in

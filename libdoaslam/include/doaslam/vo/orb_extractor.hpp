@@ -20,11 +20,18 @@ struct OrbOptions {
   void Validate() const;
 };
 
+/// What becomes of the keypoints inside an exclusion mask (ALGORITHMS.md §6.1).
+enum class MaskedKeypoints {
+  kDrop,  // none is returned, so the free area has the whole budget
+  kFlag,  // returned as well, spread over the mask with a budget of their own, and flagged
+};
+
 /// Keypoints and their rBRIEF descriptors.
 struct OrbFeatures {
   std::vector<cv::KeyPoint> keypoints;  // level-0 pixels (as in the input image), octave = level,
                                         // angle in degrees, size 31 * scale
   cv::Mat descriptors;                  // CV_8U, 32 bytes per keypoint, row i for keypoint i
+  std::vector<bool> in_mask;            // per keypoint: inside the exclusion mask (kFlag only)
 };
 
 /// ORB-SLAM2-style extractor (ALGORITHMS.md §6.1): pyramid, FAST on a grid with a threshold
@@ -35,16 +42,21 @@ class OrbExtractor {
  public:
   explicit OrbExtractor(const OrbOptions& options = {});
 
-  /// `gray` CV_8UC1; `exclusion_mask` empty or CV_8UC1 of the same size, non-zero = excluded: no
-  /// returned keypoint has its level-0 pixel inside the mask. Throws InputError on wrong types.
-  OrbFeatures Extract(const cv::Mat& gray, const cv::Mat& exclusion_mask = cv::Mat());
+  /// `gray` CV_8UC1; `exclusion_mask` empty or CV_8UC1 of the same size, non-zero = excluded:
+  /// with kDrop no returned keypoint has its level-0 pixel inside the mask; with kFlag the free
+  /// keypoints are the same and those inside follow them, flagged. Throws InputError on wrong
+  /// types.
+  OrbFeatures Extract(const cv::Mat& gray, const cv::Mat& exclusion_mask = cv::Mat(),
+                      MaskedKeypoints masked = MaskedKeypoints::kDrop);
 
   const OrbOptions& Options() const { return options_; }
   /// scale_factor^level for each level.
   const std::vector<double>& Scales() const { return scales_; }
 
  private:
-  std::vector<cv::KeyPoint> DetectLevel(int level, const cv::Mat& exclusion_mask) const;
+  /// The level's spread keypoints outside the mask and, when `masked` is non-null, inside it.
+  std::vector<cv::KeyPoint> DetectLevel(int level, const cv::Mat& exclusion_mask,
+                                        std::vector<cv::KeyPoint>* masked) const;
   float Orientation(const cv::Mat& image, cv::Point2f pt) const;
 
   OrbOptions options_;

@@ -18,6 +18,7 @@ struct ProjectedPoint {
   int level = 0;           // predicted pyramid level
   double radius_px = 3.0;  // search radius at level 0 (already scaled by the level)
   const Descriptor* descriptor = nullptr;
+  std::size_t observations = 0;  // keyframes observing the point
 };
 
 /// Projection-matching settings (ALGORITHMS.md §6.3).
@@ -26,11 +27,14 @@ struct ProjectionMatchOptions {
   double ratio = 0.8;      // best/second-best ratio when both share an octave; 1 disables it
   int levels_below = 1;    // search from predicted level - levels_below
   int levels_above = 0;    // up to predicted level + levels_above
+  std::size_t min_observations_in_mask = 2;  // a keypoint in the exclusion mask matches only
+                                             // points observed by this many keyframes
 };
 
 /// Matches each projected point to the closest keypoint in its window; writes point_of_kp[k] =
 /// point_id (the lowest distance wins a contested keypoint) and returns the number of keypoints
-/// newly matched. Keypoints holding a point before the call (point_of_kp[k] >= 0) are skipped.
+/// newly matched. Keypoints holding a point before the call (point_of_kp[k] >= 0) are skipped, and
+/// so are the frame's keypoints in the exclusion mask for points with too few observations.
 int MatchByProjection(const Frame& frame, const std::vector<ProjectedPoint>& points,
                       const ProjectionMatchOptions& options, std::vector<int>& point_of_kp);
 

@@ -46,12 +46,16 @@ struct RgbdOdometryOptions {
   double pnp_reprojection_px = 3.0;       // PnP RANSAC inlier threshold (motion model, fallback)
   int pnp_iterations = 200;               // PnP RANSAC iterations (motion model, fallback)
   int min_fallback_matches = 15;          // matches needed before a PnP RANSAC is tried
+  // kFlag: keypoints inside the exclusion mask are kept to match map points that at least
+  // confirmed_observations keyframes observed; they make no points (ALGORITHMS.md §6.7)
+  MaskedKeypoints masked_keypoints = MaskedKeypoints::kDrop;
+  int confirmed_observations = 2;
   void Validate() const;
 };
 
 /// Per-frame counts and stage times.
 struct FrameStats {
-  int features = 0;           // keypoints extracted (outside the exclusion mask)
+  int features = 0;           // keypoints extracted outside the exclusion mask
   int matched = 0;            // keypoints matched to map points before the last optimisation
   int inliers = 0;            // matches kept by the last pose optimisation
   int local_points = 0;       // map points of the local map
@@ -110,6 +114,10 @@ class RgbdOdometry {
                 Tracked& tracked) const;
   int Optimize(const Frame& frame, Tracked& tracked) const;
   bool NeedKeyframe(const Frame& frame, const Tracked& tracked) const;
+  /// Keyframes that must observe a map point before a keypoint in the mask may match it.
+  std::size_t ConfirmedObservations() const {
+    return static_cast<std::size_t>(options_.confirmed_observations);
+  }
   /// Adds a keyframe and, when enabled, refines the window; returns the local BA time in ms.
   double InsertKeyframe(Frame frame, const Tracked& tracked);
 
