@@ -220,7 +220,8 @@ OrbFeatures OrbExtractor::Extract(const cv::Mat& gray, const cv::Mat& exclusion_
   OrbFeatures out;
   std::vector<cv::KeyPoint> all;
   std::vector<cv::KeyPoint> computed;
-  std::vector<std::vector<cv::KeyPoint>> masked_levels(static_cast<std::size_t>(options_.num_levels));
+  const auto levels = static_cast<std::size_t>(options_.num_levels);
+  std::vector<std::vector<cv::KeyPoint>> masked_levels(levels);
   const auto add = [&](std::vector<cv::KeyPoint>& kps, int level) {
     const auto scale = static_cast<float>(scales_[static_cast<std::size_t>(level)]);
     for (auto& kp : kps) {
@@ -235,8 +236,8 @@ OrbFeatures OrbExtractor::Extract(const cv::Mat& gray, const cv::Mat& exclusion_
   };
   const bool flag = masked == MaskedKeypoints::kFlag && !exclusion_mask.empty();
   for (int l = 0; l < options_.num_levels; ++l) {
-    std::vector<cv::KeyPoint> kps =
-        DetectLevel(l, exclusion_mask, flag ? &masked_levels[static_cast<std::size_t>(l)] : nullptr);
+    auto* masked_out = flag ? &masked_levels[static_cast<std::size_t>(l)] : nullptr;
+    std::vector<cv::KeyPoint> kps = DetectLevel(l, exclusion_mask, masked_out);
     add(kps, l);
   }
   const std::size_t num_free = all.size();
