@@ -6,6 +6,9 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+
+#include "doaslam/error.hpp"
 
 namespace doaslam::vo {
 
@@ -63,14 +66,25 @@ int MatchByProjection(const Frame& frame, const std::vector<ProjectedPoint>& poi
 
 std::vector<std::pair<int, int>> MatchByDescriptor(const std::vector<Descriptor>& query,
                                                    const std::vector<Descriptor>& train,
-                                                   double ratio, int max_distance) {
+                                                   double ratio, int max_distance,
+                                                   const std::vector<bool>& query_in_mask,
+                                                   const std::vector<bool>& train_confirmed) {
+  if (!query_in_mask.empty() &&
+      (query_in_mask.size() != query.size() || train_confirmed.size() != train.size())) {
+    throw InputError("MatchByDescriptor: " + std::to_string(query_in_mask.size()) +
+                     " mask flags for " + std::to_string(query.size()) + " queries, " +
+                     std::to_string(train_confirmed.size()) + " confirmed flags for " +
+                     std::to_string(train.size()) + " train entries");
+  }
   std::vector<int> query_of_train(train.size(), -1);
   std::vector<int> dist_of_train(train.size(), std::numeric_limits<int>::max());
   for (std::size_t q = 0; q < query.size(); ++q) {
     int best = std::numeric_limits<int>::max();
     int second = std::numeric_limits<int>::max();
     int best_t = -1;
+    const bool restricted = !query_in_mask.empty() && query_in_mask[q];
     for (std::size_t t = 0; t < train.size(); ++t) {
+      if (restricted && !train_confirmed[t]) continue;
       const int d = HammingDistance(query[q], train[t]);
       if (d < best) {
         second = best;

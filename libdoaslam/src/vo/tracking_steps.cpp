@@ -158,17 +158,18 @@ bool RgbdOdometry::Relocalise(const Frame& frame, Tracked& tracked) const {
 bool RgbdOdometry::TrackByDescriptors(const Frame& frame,
                                       const std::vector<Descriptor>& descriptors,
                                       const std::vector<int>& point_ids, Tracked& tracked) const {
-  // brute-force descriptor matching with a ratio test, then PnP RANSAC (ALGORITHMS.md §6.3)
-  const auto pairs = MatchByDescriptor(frame.descriptors, descriptors, 0.8, 100);
-  if (static_cast<int>(pairs.size()) < options_.min_fallback_matches) return false;
-
-  std::vector<std::pair<int, int>> kp_point;
-  for (const auto& [q, t] : pairs) {
-    const int id = point_ids[static_cast<std::size_t>(t)];
-    const bool confirmed =
-        map_.Points()[static_cast<std::size_t>(id)].observations.size() >= ConfirmedObservations();
-    if (!frame.in_mask[static_cast<std::size_t>(q)] || confirmed) kp_point.emplace_back(q, id);
+  // brute-force descriptor matching with a ratio test, then PnP RANSAC (ALGORITHMS.md §6.3);
+  // keypoints in the mask compete only for confirmed points (§6.7)
+  std::vector<bool> confirmed(point_ids.size());
+  for (std::size_t t = 0; t < point_ids.size(); ++t) {
+    confirmed[t] = map_.Points()[static_cast<std::size_t>(point_ids[t])].observations.size() >=
+                   ConfirmedObservations();
   }
+  const auto pairs =
+      MatchByDescriptor(frame.descriptors, descriptors, 0.8, 100, frame.in_mask, confirmed);
+  if (static_cast<int>(pairs.size()) < options_.min_fallback_matches) return false;
+  std::vector<std::pair<int, int>> kp_point;
+  for (const auto& [q, t] : pairs) kp_point.emplace_back(q, point_ids[static_cast<std::size_t>(t)]);
   if (!SolvePnp(frame, kp_point, tracked)) return false;
   return Optimize(frame, tracked) >= options_.min_pose_inliers;
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <random>
 
@@ -125,6 +126,36 @@ TEST(MatchByProjection, MaskedKeypointsMatchOnlyConfirmedPoints) {
     EXPECT_EQ(point_of_kp[0], observations == 2 ? 7 : -1);
     EXPECT_EQ(point_of_kp[1], 8);
   }
+}
+
+// Descriptor matching restricts a keypoint in the mask to confirmed points before the ratio test and
+// the assignment: it takes no unconfirmed point from a free keypoint and finds its confirmed one
+TEST(MatchByDescriptor, MaskedQueriesCompeteOnlyForConfirmedPoints) {
+  const auto with_bits = [](int n) {
+    Descriptor d{};
+    for (int b = 0; b < n; ++b) d[static_cast<std::size_t>(b / 8)] |= std::uint8_t(1u << (b % 8));
+    return d;
+  };
+  // query 0 is free, 10 bits from train 0 (unconfirmed); query 1 is in the mask, 0 bits from
+  // train 0 and 40 from train 1 (confirmed)
+  const std::vector<Descriptor> query = {with_bits(10), with_bits(0)};
+  std::vector<Descriptor> train = {with_bits(0), with_bits(0)};
+  for (std::size_t byte = 10; byte < 15; ++byte) train[1][byte] = 0xff;
+  const std::vector<bool> in_mask = {false, true};
+  const std::vector<bool> confirmed = {false, true};
+
+  const auto unrestricted = MatchByDescriptor(query, train, 0.8, 100);
+  ASSERT_EQ(unrestricted.size(), 1u);
+  EXPECT_EQ(unrestricted[0], std::make_pair(1, 0));  // the masked query wins the unconfirmed point
+
+  const auto restricted = MatchByDescriptor(query, train, 0.8, 100, in_mask, confirmed);
+  ASSERT_EQ(restricted.size(), 2u);
+  EXPECT_EQ(restricted[0], std::make_pair(0, 0));  // the free query keeps it
+  EXPECT_EQ(restricted[1], std::make_pair(1, 1));  // the masked one takes the confirmed point
+
+  ExpectErrorContaining<InputError>(
+      [&] { MatchByDescriptor(query, train, 0.8, 100, in_mask, {true}); },
+      {"MatchByDescriptor: 2 mask flags for 2 queries, 1 confirmed flags for 2 train entries"});
 }
 
 TEST(OrbExtractor, DescriptorsMatchAShiftedImageAtTheShift) {

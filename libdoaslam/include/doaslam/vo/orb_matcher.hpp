@@ -39,9 +39,13 @@ int MatchByProjection(const Frame& frame, const std::vector<ProjectedPoint>& poi
                       const ProjectionMatchOptions& options, std::vector<int>& point_of_kp);
 
 /// Brute-force Hamming matching with the ratio test; returns (query, train) index pairs, each
-/// train index at most once (the lowest distance wins).
+/// train index at most once (the lowest distance wins). When `query_in_mask` is given (one flag per
+/// query), a flagged query is compared only with the train entries flagged in `train_confirmed`
+/// (one per train entry), before the ratio test and the assignment; InputError for other sizes.
 std::vector<std::pair<int, int>> MatchByDescriptor(const std::vector<Descriptor>& query,
                                                    const std::vector<Descriptor>& train,
-                                                   double ratio, int max_distance);
+                                                   double ratio, int max_distance,
+                                                   const std::vector<bool>& query_in_mask = {},
+                                                   const std::vector<bool>& train_confirmed = {});
 
 }  // namespace doaslam::vo
