@@ -10,6 +10,7 @@ doaslam_add_library(NAME dataset
     src/doa_weights.cpp
     src/image_io.cpp
     src/objects.cpp
+    src/rigid_transform.cpp
     src/scenario.cpp
     src/scenario_checks.cpp
     src/scenario_fields.cpp

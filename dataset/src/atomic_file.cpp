@@ -17,23 +17,33 @@ void RequireParentDir(const std::filesystem::path& file) {
   }
 }
 
-void WriteFileAtomic(const std::filesystem::path& file, std::string_view content) {
+void WriteAtomically(const std::filesystem::path& file,
+                     const std::function<void(const std::filesystem::path& tmp)>& write) {
   RequireParentDir(file);
   auto tmp = file;
   tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError("cannot open '" + tmp.string() + "' for writing");
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) throw IoError("cannot write '" + tmp.string() + "' (disk full?)");
-  }
   std::error_code ec;
+  try {
+    write(tmp);
+  } catch (...) {
+    std::filesystem::remove(tmp, ec);
+    throw;
+  }
   std::filesystem::rename(tmp, file, ec);
   if (ec) {
     std::filesystem::remove(tmp, ec);
     throw IoError("cannot rename '" + tmp.string() + "' to '" + file.string() + "'");
   }
+}
+
+void WriteFileAtomic(const std::filesystem::path& file, std::string_view content) {
+  WriteAtomically(file, [&](const std::filesystem::path& tmp) {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw IoError("cannot open '" + tmp.string() + "' for writing");
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) throw IoError("cannot write '" + tmp.string() + "' (disk full?)");
+  });
 }
 
 }  // namespace doaslam::dataset::detail

@@ -3,12 +3,18 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string_view>
 
 namespace doaslam::dataset::detail {
 
-/// Writes `content` to "<file>.tmp" and renames it onto `file`, so a reader never sees half a file.
-/// Throws IoError naming the path (and whether the parent folder exists) on failure.
+/// Calls `write` on "<file>.tmp" and renames that onto `file`, so a reader never sees half a file.
+/// The temporary file is removed when `write` throws or the rename fails. Throws IoError naming
+/// the path (and whether the parent folder exists) on failure.
+void WriteAtomically(const std::filesystem::path& file,
+                     const std::function<void(const std::filesystem::path& tmp)>& write);
+
+/// WriteAtomically with `content` as the file's bytes.
 void WriteFileAtomic(const std::filesystem::path& file, std::string_view content);
 
 /// Throws IoError unless the parent folder of `file` exists.

@@ -2,6 +2,8 @@
 // Copyright (c) doaslam authors
 #include "doaslam/dataset/audio_io.hpp"
 
+#include <cmath>
+#include <limits>
 #include <memory>
 
 #include <sndfile.h>
@@ -60,28 +62,23 @@ void WriteWav(const std::filesystem::path& file, const AudioSignal& signal) {
   if (!signal.samples.allFinite()) {
     throw InputError("cannot write '" + file.string() + "': the signal has NaN or inf samples");
   }
-  detail::RequireParentDir(file);
-  auto tmp = file;
-  tmp += ".tmp";
+  const double fs_hz = signal.sample_rate_hz;
+  if (!(fs_hz >= 1.0 && fs_hz <= std::numeric_limits<int>::max() && fs_hz == std::round(fs_hz))) {
+    throw InputError("cannot write '" + file.string() + "': WAV needs an integer sample rate, got " +
+                     std::to_string(fs_hz));
+  }
   SF_INFO info{};
-  info.samplerate = static_cast<int>(signal.sample_rate_hz);
+  info.samplerate = static_cast<int>(fs_hz);
   info.channels = signal.NumChannels();
   info.format = SF_FORMAT_WAV | SF_FORMAT_FLOAT;
-  if (static_cast<double>(info.samplerate) != signal.sample_rate_hz) {
-    throw InputError("cannot write '" + file.string() + "': WAV needs an integer sample rate, got " +
-                     std::to_string(signal.sample_rate_hz));
-  }
-  {
+  detail::WriteAtomically(file, [&](const std::filesystem::path& tmp) {
     SndfilePtr f(sf_open(tmp.c_str(), SFM_WRITE, &info));
     if (!f) throw IoError("cannot create '" + tmp.string() + "': " + sf_strerror(nullptr));
     // no PEAK chunk: it holds the wall-clock time, and equal signals must give equal files
     sf_command(f.get(), SFC_SET_ADD_PEAK_CHUNK, nullptr, SF_FALSE);
     const sf_count_t written = sf_writef_float(f.get(), signal.samples.data(), signal.NumFrames());
     if (written != signal.NumFrames()) throw IoError("cannot write '" + tmp.string() + "' (disk full?)");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) throw IoError("cannot rename '" + tmp.string() + "' to '" + file.string() + "'");
+  });
 }
 
 AudioStamp ReadAudioStamp(const std::filesystem::path& file) {

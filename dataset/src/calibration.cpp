@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "atomic_file.hpp"
+#include "rigid_transform.hpp"
 #include "doaslam/error.hpp"
 #include "text_lines.hpp"
 #include "yaml_util.hpp"
@@ -15,13 +16,11 @@ namespace doaslam::dataset {
 
 namespace {
 
-constexpr double kRigidTolerance = 1e-6;
-
 PinholeCamera ReadCamera(const detail::YamlNode& node, double* depth_scale) {
   node.RequireMap({"width", "height", "fx", "fy", "cx", "cy", "distortion", "depth_scale"});
   PinholeCamera camera{
-      .width = static_cast<int>(node.Integer("width")),
-      .height = static_cast<int>(node.Integer("height")),
+      .width = node.Int("width"),
+      .height = node.Int("height"),
       .fx = node.Double("fx"),
       .fy = node.Double("fy"),
       .cx = node.Double("cx"),
@@ -66,27 +65,6 @@ ArrayGeometry ReadArray(const detail::YamlNode& node) {
   return array;
 }
 
-Eigen::Isometry3d ReadRigid(const detail::YamlNode& node) {
-  const auto m = node.Doubles(16);
-  Eigen::Matrix4d T;
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) T(r, c) = m[static_cast<std::size_t>(4 * r + c)];
-  }
-  const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
-  const bool orthonormal = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <
-                           kRigidTolerance * 1000;
-  if (!orthonormal || std::abs(R.determinant() - 1.0) > 1e-3 ||
-      (T.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > kRigidTolerance) {
-    throw InputError(node.Where() +
-                     "expected a rigid 4x4 transform (orthonormal rotation with det +1, last row "
-                     "0 0 0 1)");
-  }
-  Eigen::Isometry3d rigid = Eigen::Isometry3d::Identity();
-  rigid.linear() = Eigen::Quaterniond(R).normalized().toRotationMatrix();
-  rigid.translation() = T.topRightCorner<3, 1>();
-  return rigid;
-}
-
 std::string Num(double x) { return detail::FormatExact(x); }
 
 bool NameHas(std::string name, const char* a, const char* b) {
@@ -110,6 +88,10 @@ void Calibration::Validate() const {
                         " but the array has " + std::to_string(array->NumMics()) + " microphones");
     }
   }
+  if (!detail::IsRigid(cam_from_array.matrix())) {
+    throw ConfigError("Calibration: cam_from_array is not a rigid transform (orthonormal "
+                      "rotation with det +1, last row 0 0 0 1)");
+  }
 }
 
 Calibration ReadCalibration(const std::filesystem::path& file) {
@@ -125,7 +107,7 @@ Calibration ReadCalibration(const std::filesystem::path& file) {
     const auto audio = root.Child("audio");
     audio.RequireMap({"sample_rate_hz", "channels"});
     calibration.audio = AudioFormat{.sample_rate_hz = audio.Double("sample_rate_hz"),
-                                    .channels = static_cast<int>(audio.Integer("channels"))};
+                                    .channels = audio.Int("channels")};
     if (calibration.audio->sample_rate_hz <= 0) {
       throw InputError(audio.Child("sample_rate_hz").Where() + "expected a positive rate in Hz");
     }
@@ -134,7 +116,7 @@ Calibration ReadCalibration(const std::filesystem::path& file) {
     }
   }
   if (root.Has("array")) calibration.array = ReadArray(root.Child("array"));
-  if (root.Has("T_cam_array")) calibration.cam_from_array = ReadRigid(root.Child("T_cam_array"));
+  if (root.Has("T_cam_array")) calibration.cam_from_array = detail::ReadRigidTransform(root.Child("T_cam_array"));
   if (calibration.audio && calibration.array &&
       calibration.audio->channels != calibration.array->NumMics()) {
     throw InputError(root.Child("audio").Child("channels").Where() + "audio has " +

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "doaslam/error.hpp"
+#include "rigid_transform.hpp"
 #include "scenario_fields.hpp"
 #include "text_lines.hpp"
 #include "yaml_util.hpp"

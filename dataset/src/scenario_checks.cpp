@@ -16,6 +16,10 @@ namespace doaslam::dataset {
 
 namespace {
 
+// The array's full scale is 116 dB SPL (ALGORITHMS.md §7.6); diffuse noise at 100 dB SPL has an RMS
+// of 0.11 full scale, so even its 4.4-sigma peaks stay 6 dB below clipping.
+constexpr double kMaxAmbient_dB_spl = 100.0;
+
 std::string Num(double x) {
   std::ostringstream os;
   os << x;
@@ -108,6 +112,16 @@ void ValidateScenario(const Scenario& s) {
   }
   if (!(c.rate_hz > 0.0) || s.duration_s * c.rate_hz < 1.0) {
     throw InputError(what + "duration_s x camera rate_hz must give at least one frame");
+  }
+  // the recording is written as WAV (whole hertz); the synthesis needs 250 Hz or more
+  const double fs_hz = s.audio.sample_rate_hz;
+  if (!(std::isfinite(fs_hz) && fs_hz >= 250.0 && fs_hz <= 384000.0 && fs_hz == std::round(fs_hz))) {
+    throw InputError(what + "audio sample_rate_hz = " + Num(fs_hz) +
+                     " must be a whole number of hertz in [250, 384000]");
+  }
+  if (!(std::isfinite(s.audio.ambient_db_spl) && s.audio.ambient_db_spl <= kMaxAmbient_dB_spl)) {
+    throw InputError(what + "audio ambient_db_spl = " + Num(s.audio.ambient_db_spl) +
+                     " must be at most " + Num(kMaxAmbient_dB_spl) + " dB SPL");
   }
   for (const auto& robot : s.robots) {
     detail::CheckBodyInside(robot.motion, robot.size_m, s.room, robot.motion.where);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) doaslam authors
-// Pieces of the scenario reader: motions, camera, rigid transforms and the room-containment checks.
+// Pieces of the scenario reader: motions, camera and the room-containment checks.
 #pragma once
 
 #include <string>
@@ -15,9 +15,6 @@ MotionSpec ReadMotion(const YamlNode& node);
 
 /// `camera:` with fovy_deg or fx/fy/cx/cy; rejects intrinsics MuJoCo 2.2.2 cannot render.
 CameraSpec ReadCameraSpec(const YamlNode& node);
-
-/// Row-major 4x4 rigid transform.
-Eigen::Isometry3d ReadRigidTransform(const YamlNode& node);
 
 /// Throws InputError "<where>..." when a body of `size_m` leaves the room at a waypoint (the
 /// rounded path stays in the convex hull of the waypoints, so checking them suffices).

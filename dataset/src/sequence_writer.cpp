@@ -139,7 +139,11 @@ void SequenceWriter::Commit() {
     if (ec) throw IoError("cannot move the existing '" + dir_.string() + "' aside: " + ec.message());
   }
   fs::rename(staging_, dir_, ec);
-  if (ec) throw IoError("cannot rename '" + staging_.string() + "' to '" + dir_.string() + "'");
+  if (ec) {
+    const std::string why = ec.message();
+    if (!old.empty()) fs::rename(old, dir_, ec);  // put the previous sequence back
+    throw IoError("cannot rename '" + staging_.string() + "' to '" + dir_.string() + "': " + why);
+  }
   committed_ = true;
   if (!old.empty()) fs::remove_all(old, ec);
 }

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "doaslam/error.hpp"
 #include "text_lines.hpp"
@@ -69,6 +71,14 @@ long long YamlNode::Integer() const {
   } catch (const YAML::Exception&) {
     throw InputError(Where() + "expected an integer, got '" + Scalar(node) + "'");
   }
+}
+
+int YamlNode::Int() const {
+  const long long v = Integer();
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
+    throw InputError(Where() + "integer " + std::to_string(v) + " is out of range");
+  }
+  return static_cast<int>(v);
 }
 
 bool YamlNode::Bool() const {

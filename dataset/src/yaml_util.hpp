@@ -29,6 +29,7 @@ struct YamlNode {
 
   double Double() const;      // finite number
   long long Integer() const;  // integer
+  int Int() const;            // integer within the range of int
   bool Bool() const;
   std::string String() const;
   std::vector<double> Doubles(std::size_t expected_size) const;  // 0 = any size
@@ -36,6 +37,7 @@ struct YamlNode {
 
   double Double(std::string_view key) const { return Child(key).Double(); }
   long long Integer(std::string_view key) const { return Child(key).Integer(); }
+  int Int(std::string_view key) const { return Child(key).Int(); }
   std::string String(std::string_view key) const { return Child(key).String(); }
 };
 

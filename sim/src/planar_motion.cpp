@@ -26,6 +26,14 @@ PlanarMotion::PlanarMotion(std::vector<dataset::Waypoint> waypoints, double corn
     }
   }
   follow_heading_ = !waypoints_.front().yaw_deg.has_value();
+  for (std::size_t i = 0; i < waypoints_.size(); ++i) {
+    if (waypoints_[i].yaw_deg.has_value() == follow_heading_) {
+      throw InputError("PlanarMotion: waypoint " + std::to_string(i) +
+                       (follow_heading_ ? " has a yaw but waypoint 0 has none"
+                                        : " has no yaw but waypoint 0 has one") +
+                       " (give yaw_deg on every waypoint or on none)");
+    }
+  }
   // heading per segment: its direction, or the nearest moving segment's when it stands still
   const std::size_t n = waypoints_.size();
   std::vector<int> moving;

@@ -3,11 +3,12 @@
 #include "doaslam/sim/sequence_generator.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <future>
 #include <map>
 
+#include "doaslam/dataset/image_io.hpp"
 #include "doaslam/dataset/sequence_writer.hpp"
+#include "doaslam/dataset/text_file.hpp"
 #include "doaslam/error.hpp"
 #include "doaslam/sim/depth_noise.hpp"
 #include "doaslam/sim/renderer.hpp"
@@ -19,26 +20,9 @@ namespace doaslam::sim {
 
 namespace {
 
-// planar depth in metres to depth PNG units; 0 stays "no measurement", out of range too
-cv::Mat DepthUnits(const cv::Mat& depth_m, double depth_scale) {
-  cv::Mat units(depth_m.size(), CV_16UC1);
-  for (int r = 0; r < depth_m.rows; ++r) {
-    const float* z = depth_m.ptr<float>(r);
-    auto* u = units.ptr<std::uint16_t>(r);
-    for (int c = 0; c < depth_m.cols; ++c) {
-      const double v = std::round(static_cast<double>(z[c]) * depth_scale);
-      u[c] = v >= 1.0 && v <= 65535.0 ? static_cast<std::uint16_t>(v) : 0;
-    }
-  }
-  return units;
-}
-
 void WriteScenarioCopy(const std::filesystem::path& file, const dataset::Scenario& s,
                        const std::string& note) {
-  std::ofstream out(file, std::ios::binary);
-  if (!note.empty()) out << "# " << note << "\n";
-  out << s.source_text;
-  if (!out.good()) throw IoError("cannot write '" + file.string() + "'");
+  dataset::WriteTextFile(file, (note.empty() ? "" : "# " + note + "\n") + s.source_text);
 }
 
 }  // namespace
@@ -57,6 +41,8 @@ void GenerateSequence(const dataset::Scenario& s, const std::filesystem::path& d
                       const GenerateOptions& options) {
   options.Validate();
   dataset::ValidateScenario(s);
+  // a T60 the room cannot have fails here, before any frame is rendered
+  if (options.audio) static_cast<void>(ScenarioRoom(s));
   const ScenarioMotion motion = PlanScenarioMotion(s);
   dataset::SequenceWriter writer(dir, options.overwrite);
   // audio runs beside the renderer when there is a second thread (one shared clock, t = 0)
@@ -83,7 +69,7 @@ void GenerateSequence(const dataset::Scenario& s, const std::filesystem::path& d
         s.camera.depth_noise
             ? AddDepthNoise(frame.depth_m, {.seed = s.seed * 1000003ULL + static_cast<unsigned>(k)})
             : frame.depth_m;
-    writer.AddDepth(t, DepthUnits(depth_m, s.camera.depth_scale));
+    writer.AddDepth(t, dataset::MetresToDepth(depth_m, s.camera.depth_scale));
     writer.AddMask(t, frame.instance_ids);
     world_from_cam.push_back({t, frame.world_from_cam});
     if (options.progress) options.progress(k + 1, num_frames);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "doaslam/error.hpp"
 #include "support/expect_error.hpp"
 #include "support/temp_dir.hpp"
@@ -37,6 +39,21 @@ TEST(Calibration, WriteReadRoundTripIsExact) {
   EXPECT_EQ(read.array->name, "azure-kinect");
   EXPECT_EQ(read.array->mic_positions_m, written.array->mic_positions_m);
   EXPECT_TRUE(read.cam_from_array.matrix().isApprox(written.cam_from_array.matrix(), 1e-15));
+}
+
+// A calibration built in code meets the same rigidity rule as T_cam_array in the file, and
+// nothing is written when it fails.
+TEST(Calibration, WritingANonRigidCamFromArrayIsRefused) {
+  TempDir dir;
+  Calibration c = FullCalibration();
+  c.cam_from_array.linear() *= 1.01;  // a 1 % scale: R^T R - I = 0.0201
+  ExpectErrorContaining<ConfigError>(
+      [&] { WriteCalibration(dir.Path() / "calibration.yaml", c); },
+      {"Calibration: cam_from_array is not a rigid transform"});
+  EXPECT_FALSE(std::filesystem::exists(dir.Path() / "calibration.yaml"));
+  c.cam_from_array = AzureKinectCamFromArray();
+  c.cam_from_array.linear() = -c.cam_from_array.linear();  // a reflection: det = -1
+  ExpectErrorContaining<ConfigError>([&] { c.Validate(); }, {"cam_from_array"});
 }
 
 TEST(Calibration, BuiltinArrayByNameAndDefaults) {
@@ -108,6 +125,10 @@ INSTANTIATE_TEST_SUITE_P(
                            "  fx: 5\n  fy: 5\n  cx: 3\n  cy: 2\narray:\n  name: mono\n  "
                            "mic_positions_m: [[0, 0, 0]]\n",
                        {"calibration.yaml:9: array: ", "1 microphone(s); at least 2 are needed"}},
+        BadCalibration{"width_beyond_int",
+                       "camera:\n  width: 4294967936\n  height: 480\n  fx: 5\n  fy: 5\n  cx: 3\n"
+                       "  cy: 2\n",
+                       {"calibration.yaml:2: camera.width: integer 4294967936 is out of range"}},
         BadCalibration{"syntax", "camera: [1, 2\n", {"calibration.yaml:", "YAML syntax error"}}),
     [](const auto& info) { return info.param.name; });
 

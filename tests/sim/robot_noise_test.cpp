@@ -3,6 +3,7 @@
 #include "doaslam/sim/robot_noise.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -59,7 +60,14 @@ TEST(RobotNoise, SpeedProfileAndBadInput) {
                                     {"speed_mps[3] = -1", "violated: finite and >= 0"});
   ExpectErrorContaining<ConfigError>(
       [] { RobotNoise(Eigen::VectorXd::Ones(10), {.gear_ratio = 0.0}); },
-      {"RobotNoiseOptions::gear_ratio = 0", "violated: gear_ratio > 0.0"});
+      {"RobotNoiseOptions::gear_ratio = 0",
+       "violated: std::isfinite(gear_ratio) && gear_ratio > 0.0"});
+  ExpectErrorContaining<ConfigError>(
+      [] {
+        RobotNoise(Eigen::VectorXd::Ones(10),
+                   {.tonal_db_spl_1m = std::numeric_limits<double>::infinity()});
+      },
+      {"RobotNoiseOptions::tonal_db_spl_1m = inf", "violated: std::isfinite(tonal_db_spl_1m)"});
   ExpectErrorContaining<InputError>(
       [] { ParseRobotKind("drone"); },
       {"robot kind 'drone' is unknown", "(known: small-wheeled, large-wheeled)"});

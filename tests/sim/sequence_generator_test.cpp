@@ -259,5 +259,32 @@ TEST(SequenceGenerator, BadInputWritesNothing) {
   EXPECT_TRUE(fs::is_empty(dir.Path() / "exists"));
 }
 
+// Audio the simulator cannot produce is refused before the first frame is rendered: the
+// progress callback is never called and nothing is written.
+TEST(SequenceGenerator, AudioItCannotSimulateFailsBeforeRendering) {
+  TempDir dir;
+  const dataset::Scenario good = dataset::ParseScenario(kScenario, "crossing.yaml", {});
+  int frames_rendered = 0;
+  const GenerateOptions options{.progress = [&](int done, int) { frames_rendered = done; }};
+  auto expect_refused = [&](const dataset::Scenario& s, std::vector<std::string> message) {
+    ExpectErrorContaining<InputError>([&] { GenerateSequence(s, dir.Path() / "x", options); },
+                                      std::move(message));
+    EXPECT_EQ(frames_rendered, 0);
+    EXPECT_TRUE(fs::is_empty(dir.Path()));
+  };
+  // Sabine: alpha = 0.161 V / (S T60) = 0.161 * 90 / (126 * 0.05) = 2.3 > 1
+  dataset::Scenario s = good;
+  s.room.t60_s = 0.05;
+  expect_refused(s, {"t60_s = 0.05 is impossible for a", "needs absorption"});
+  s = good;
+  s.audio.sample_rate_hz = 16000.5;
+  expect_refused(s, {"audio sample_rate_hz = 16000.5", "whole number of hertz in [250, 384000]"});
+  s.audio.sample_rate_hz = 200.0;
+  expect_refused(s, {"audio sample_rate_hz = 200"});
+  s = good;
+  s.audio.ambient_db_spl = 120.0;
+  expect_refused(s, {"audio ambient_db_spl = 120 must be at most 100 dB SPL"});
+}
+
 }  // namespace
 }  // namespace doaslam::sim
