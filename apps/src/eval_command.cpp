@@ -156,7 +156,20 @@ std::string MatchesText(const eval::DoaMetrics& m) {
 
 void RunDoa(const EvalArgs& args) {
   std::filesystem::path gt_file = args.groundtruth;
-  if (std::filesystem::is_directory(gt_file)) gt_file /= "doa_groundtruth.txt";
+  if (std::filesystem::is_directory(gt_file)) {
+    // a sequence folder: none of its files or image folders is an output
+    if (std::filesystem::exists(gt_file / "rgb.txt")) {
+      RefuseOutputsInto(dataset::Sequence::Open(gt_file), {{"--matches", args.matches}});
+    }
+    gt_file /= "doa_groundtruth.txt";
+  }
+  std::error_code ec;
+  for (const auto& input : {gt_file, std::filesystem::path(args.estimate)}) {
+    if (!args.matches.empty() && std::filesystem::equivalent(args.matches, input, ec)) {
+      throw InputError("--matches " + args.matches + ": would write over the input '" +
+                       input.string() + "'; choose another path");
+    }
+  }
   const auto gt = dataset::ReadDoaGroundTruth(gt_file);
   if (gt.empty()) {
     throw InputError(gt_file.string() + ": no active source in any frame (expected 'timestamp "

@@ -13,6 +13,7 @@
 
 #include "support/cli_run.hpp"
 #include "doaslam/dataset/audio_io.hpp"
+#include "doaslam/dataset/text_file.hpp"
 #include "support/free_field_synth.hpp"
 #include "support/synthetic_sequence.hpp"
 #include "support/temp_dir.hpp"
@@ -171,6 +172,33 @@ TEST(DoaCli, SequenceUsesAudioStartAndCalibration) {
   EXPECT_TRUE(Contains(both.output, "--geometry azure-kinect: a sequence's calibration.yaml gives the array"))
       << both.output;
   EXPECT_FALSE(std::filesystem::exists(tmp.Path() / "doa2.txt"));
+}
+
+// `eval doa --matches` never writes over its inputs: the ground truth, the estimate, or any file
+// of the sequence folder given as GT. The refused file keeps its content.
+TEST(DoaCli, EvalDoaMatchesNeverWriteOverAnInput) {
+  doaslam::testing::TempDir tmp;
+  const auto seq = tmp.Path() / "seq";
+  doaslam::testing::WriteSynthetic(doaslam::testing::MakeSyntheticSequence(30, 2), seq);
+  const auto est = tmp.Path() / "doa.txt";
+  ASSERT_EQ(Doaslam("doa " + seq.string() + " -o " + est.string()).exit_code, 0);
+  const std::string gt_before = doaslam::dataset::ReadTextFile(seq / "doa_groundtruth.txt");
+  const std::string est_before = doaslam::dataset::ReadTextFile(est);
+
+  CliRun run = Doaslam("eval doa " + seq.string() + " " + est.string() + " --matches " +
+                       (seq / "doa_groundtruth.txt").string());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(Contains(run.output, "--matches " + (seq / "doa_groundtruth.txt").string() +
+                                       ": would write over the input sequence"))
+      << run.output;
+  run = Doaslam("eval doa " + (seq / "doa_groundtruth.txt").string() + " " + est.string() +
+                " --matches " + est.string());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(Contains(run.output, "--matches " + est.string() + ": would write over the input '" +
+                                       est.string() + "'"))
+      << run.output;
+  EXPECT_EQ(doaslam::dataset::ReadTextFile(seq / "doa_groundtruth.txt"), gt_before);
+  EXPECT_EQ(doaslam::dataset::ReadTextFile(est), est_before);
 }
 
 TEST(DoaCli, BadInputExitsWith2AndSaysWhy) {

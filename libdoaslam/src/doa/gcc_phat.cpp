@@ -100,9 +100,8 @@ void GccPhatLocalizer::Update(const Eigen::MatrixXcf& spectrum, Eigen::VectorXf&
   }
   // least-squares direction, then the weight map one-hot at the nearest candidate
   const Eigen::Vector3d u = solve_ * (-speed_of_sound_mps_ * tau_s_);
-  last_azimuth_rad_ = std::atan2(u.y(), u.x());
   weights.setZero();
-  weights[Grid().NearestIndex(last_azimuth_rad_)] = 1.0f;
+  weights[Grid().NearestIndex(std::atan2(u.y(), u.x()))] = 1.0f;
 }
 
 }  // namespace doaslam

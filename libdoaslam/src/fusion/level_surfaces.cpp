@@ -13,7 +13,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "doaslam/error.hpp"
-#include "depth_check.hpp"
+#include "../geometry/depth_check.hpp"
 
 namespace doaslam {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "doaslam/error.hpp"
-#include "depth_check.hpp"
+#include "../geometry/depth_check.hpp"
 
 namespace doaslam {
 

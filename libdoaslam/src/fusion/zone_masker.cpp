@@ -10,7 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "doaslam/error.hpp"
-#include "depth_check.hpp"
+#include "../geometry/depth_check.hpp"
 
 namespace doaslam {
 

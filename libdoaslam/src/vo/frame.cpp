@@ -9,6 +9,8 @@
 
 #include <opencv2/calib3d.hpp>
 
+#include "../geometry/depth_check.hpp"
+
 namespace doaslam::vo {
 
 namespace {
@@ -71,9 +73,17 @@ std::vector<int> Frame::FeaturesInArea(double u, double v, double radius_px, int
 
 Frame MakeFrame(OrbFeatures features, const cv::Mat& depth_m, const PinholeCamera& camera,
                 double bf, double t_s) {
+  detail::RequireDepthOfCamera(depth_m, camera, "MakeFrame");
+  const std::size_t n = features.keypoints.size();
+  if (features.in_mask.size() != n || static_cast<std::size_t>(features.descriptors.rows) != n ||
+      (n > 0 && (features.descriptors.type() != CV_8UC1 || features.descriptors.cols != 32))) {
+    throw InputError("MakeFrame: " + std::to_string(n) + " keypoints need as many mask flags (" +
+                     std::to_string(features.in_mask.size()) +
+                     " given) and 32-byte descriptor rows (" +
+                     std::to_string(features.descriptors.rows) + " given)");
+  }
   Frame f;
   f.t_s = t_s;
-  const std::size_t n = features.keypoints.size();
   std::vector<cv::Point2f> pts(n);
   for (std::size_t i = 0; i < n; ++i) pts[i] = features.keypoints[i].pt;
   Undistort(camera, pts);

@@ -47,7 +47,6 @@ void LocalMap::AddKeyframe(Keyframe kf, const PinholeCamera& camera,
       MapPoint p;
       p.p_in_world = world_from_cam * camera.Unproject(k.frame.uv[i], z);
       p.observations.emplace_back(k.id, static_cast<int>(i));
-      p.first_keyframe = k.id;
       k.point_of_kp[i] = static_cast<int>(points_.size());
       points_.push_back(p);
       UpdatePointStats(k.point_of_kp[i], scales);

@@ -12,8 +12,17 @@
 
 namespace doaslam::vo {
 
+void ProjectionMatchOptions::Validate() const {
+  DOASLAM_CHECK_OPTION("ProjectionMatchOptions", max_distance,
+                       max_distance >= 0 && max_distance <= 256);
+  DOASLAM_CHECK_OPTION("ProjectionMatchOptions", ratio, ratio > 0.0 && ratio <= 1.0);
+  DOASLAM_CHECK_OPTION("ProjectionMatchOptions", levels_below, levels_below >= 0);
+  DOASLAM_CHECK_OPTION("ProjectionMatchOptions", levels_above, levels_above >= 0);
+}
+
 int MatchByProjection(const Frame& frame, const std::vector<ProjectedPoint>& points,
                       const ProjectionMatchOptions& options, std::vector<int>& point_of_kp) {
+  options.Validate();
   int matches = 0;
   std::vector<int> best_dist_of_kp(frame.Size(), std::numeric_limits<int>::max());
   for (const ProjectedPoint& p : points) {

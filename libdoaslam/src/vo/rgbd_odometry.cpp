@@ -44,10 +44,13 @@ void RgbdOdometryOptions::Validate() const {
   DOASLAM_CHECK_OPTION(kOwner, min_init_features, min_init_features >= 10);
   DOASLAM_CHECK_OPTION(kOwner, motion_radius_px, motion_radius_px > 0);
   DOASLAM_CHECK_OPTION(kOwner, min_motion_matches, min_motion_matches >= 3);
-  DOASLAM_CHECK_OPTION(kOwner, local_radius_px, local_radius_px > 0);
+  DOASLAM_CHECK_OPTION(kOwner, local_radius_factor, local_radius_factor > 0);
   DOASLAM_CHECK_OPTION(kOwner, min_pose_inliers, min_pose_inliers >= 3);
   DOASLAM_CHECK_OPTION(kOwner, min_local_inliers, min_local_inliers >= 3);
   DOASLAM_CHECK_OPTION(kOwner, keyframe_window, keyframe_window >= 1);
+  // a window no larger than the fixed keyframes would leave local BA nothing to refine
+  DOASLAM_CHECK_OPTION(kOwner, ba.fixed_keyframes,
+                       !local_ba || ba.fixed_keyframes < keyframe_window);
   DOASLAM_CHECK_OPTION(kOwner, max_frames_between_keyframes, max_frames_between_keyframes >= 1);
   DOASLAM_CHECK_OPTION(kOwner, min_frames_between_keyframes,
                        min_frames_between_keyframes >= 0 &&

@@ -206,7 +206,7 @@ bool RgbdOdometry::TrackLocalMap(const Frame& frame, Tracked& tracked) {
         std::clamp(static_cast<int>(std::ceil(std::log(p.max_distance_m / dist) / log_scale)), 0,
                    n_levels - 1);
     ++p.visible;
-    const double r = (view_cos > 0.998 ? 2.5 : 4.0) * options_.local_radius_px;
+    const double r = (view_cos > 0.998 ? 2.5 : 4.0) * options_.local_radius_factor;
     projected.push_back({id, uv, u_right, level, r * scales[static_cast<std::size_t>(level)],
                          &p.descriptor, p.observations.size()});
   }

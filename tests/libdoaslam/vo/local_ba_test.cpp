@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "doaslam/error.hpp"
+#include "doaslam/vo/rgbd_odometry.hpp"
 #include "support/expect_error.hpp"
 
 namespace doaslam::vo {
@@ -73,6 +74,14 @@ TEST(LocalBa, OneKeyframeIsLeftAloneAndOptionsAreValidated) {
   ExpectErrorContaining<ConfigError>(
       [] { LocalBaOptions{.fixed_keyframes = 0}.Validate(); },
       {"LocalBaOptions::fixed_keyframes = 0", "violated: fixed_keyframes >= 1"});
+  // with local BA on, a window of no more keyframes than are held fixed would never refine one
+  RgbdOdometryOptions odometry{.local_ba = true, .keyframe_window = 1};
+  ExpectErrorContaining<ConfigError>(
+      [&] { odometry.Validate(); },
+      {"RgbdOdometryOptions::ba.fixed_keyframes = 1",
+       "violated: !local_ba || ba.fixed_keyframes < keyframe_window"});
+  odometry.local_ba = false;
+  odometry.Validate();  // the window alone is valid without BA
 }
 
 }  // namespace

@@ -128,6 +128,42 @@ TEST(MatchByProjection, MaskedKeypointsMatchOnlyConfirmedPoints) {
   }
 }
 
+TEST(MakeFrame, DepthOfAnotherSizeAndMissingFlagsAreErrors) {
+  const PinholeCamera cam;  // 640 x 480
+  OrbFeatures features;
+  features.keypoints = {cv::KeyPoint(100.f, 100.f, 31.f)};
+  features.descriptors = cv::Mat::zeros(1, 32, CV_8U);
+  features.in_mask = {false};
+  ExpectErrorContaining<InputError>(
+      [&] { MakeFrame(features, cv::Mat::zeros(240, 320, CV_32F), cam, 40.0, 0.0); },
+      {"MakeFrame: depth must be CV_32F metres of 640x480, got 320x240"});
+  ExpectErrorContaining<InputError>(
+      [&] { MakeFrame(features, cv::Mat::zeros(480, 640, CV_16U), cam, 40.0, 0.0); },
+      {"MakeFrame: depth must be CV_32F metres of 640x480, got 640x480 of another type"});
+  features.in_mask.clear();
+  ExpectErrorContaining<InputError>(
+      [&] { MakeFrame(features, cv::Mat::zeros(480, 640, CV_32F), cam, 40.0, 0.0); },
+      {"MakeFrame: 1 keypoints need as many mask flags (0 given) and 32-byte descriptor rows (1 "
+       "given)"});
+}
+
+TEST(MatchByProjection, BadOptionsAreConfigErrors) {
+  const PinholeCamera cam;
+  OrbFeatures features;
+  features.descriptors = cv::Mat::zeros(0, 32, CV_8U);
+  const Frame frame = MakeFrame(features, cv::Mat::zeros(480, 640, CV_32F), cam, 40.0, 0.0);
+  std::vector<int> point_of_kp;
+  ExpectErrorContaining<ConfigError>(
+      [&] { MatchByProjection(frame, {}, {.ratio = 0.0}, point_of_kp); },
+      {"ProjectionMatchOptions::ratio = 0", "violated: ratio > 0.0 && ratio <= 1.0"});
+  ExpectErrorContaining<ConfigError>(
+      [&] { MatchByProjection(frame, {}, {.max_distance = 300}, point_of_kp); },
+      {"ProjectionMatchOptions::max_distance = 300"});
+  ExpectErrorContaining<ConfigError>(
+      [&] { MatchByProjection(frame, {}, {.levels_below = -1}, point_of_kp); },
+      {"ProjectionMatchOptions::levels_below = -1"});
+}
+
 // Descriptor matching restricts a keypoint in the mask to confirmed points before the ratio test and
 // the assignment: it takes no unconfirmed point from a free keypoint and finds its confirmed one
 TEST(MatchByDescriptor, MaskedQueriesCompeteOnlyForConfirmedPoints) {

@@ -51,7 +51,6 @@ class Cgmm {
   void Decay();
 
   const Eigen::VectorXd& Weights() const { return weights_; }
-  int NumComponents() const { return static_cast<int>(weights_.size()); }
 
  private:
   // the EG or recursive-EM step over independent features, before the fixed share

@@ -27,8 +27,6 @@ class GccPhatLocalizer final : public DoaLocalizer {
                    const CandidateGridOptions& grid, const PeakOptions& peaks,
                    const GccPhatOptions& options);
   DoaMethod Method() const override { return DoaMethod::kGccPhat; }
-  /// Least-squares azimuth of the last frame, radians in (-pi, pi].
-  double LastAzimuth_rad() const { return last_azimuth_rad_; }
 
  protected:
   void Update(const Eigen::MatrixXcf& spectrum, Eigen::VectorXf& weights) override;
@@ -45,7 +43,6 @@ class GccPhatLocalizer final : public DoaLocalizer {
   Eigen::VectorXf corr_;       // L
   Eigen::VectorXd tau_s_;      // K
   double speed_of_sound_mps_ = 343.0;
-  double last_azimuth_rad_ = 0.0;
   int ring_pos_ = 0;
 };
 

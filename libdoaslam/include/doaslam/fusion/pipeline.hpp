@@ -40,8 +40,8 @@ struct PipelineOptions {
   DoaAssociation association = DoaAssociation::kUnion;  // DOA frames per image
   // DOA methods start the odometry this long after the first audio sample: the localiser's noise
   // floor (DprtfOptions::warmup_frames) and mixture weights, starting uniform, take that long to
-  // show a source (first detections on the built-in suite 0.44-0.62 s with bin-em), and a map begun earlier
-  // keeps points on the robots it could not yet mask; images before are kNotInitialised
+  // show a source (ALGORITHMS.md §5.6), and a map begun earlier keeps points on the robots it
+  // could not yet mask; images before are kNotInitialised
   double doa_warmup_s = 0.8;
   int audio_chunk_samples = 1024; // samples pushed to the localiser per step
   int queue_frames = 256;         // capacity of the DOA -> vision queue, frames

@@ -47,6 +47,8 @@ struct Frame {
 
 /// Builds a Frame: undistorts keypoints (cv::undistortPoints), reads depth_m (CV_32F, 0 = none)
 /// at the distorted pixel, and sets u_right with `bf` = virtual baseline x fx (pixels x metres).
+/// Throws InputError unless depth_m is CV_32F of the camera's size and `features` has one mask flag
+/// and one 32-byte CV_8U descriptor row per keypoint.
 Frame MakeFrame(OrbFeatures features, const cv::Mat& depth_m, const PinholeCamera& camera,
                 double bf, double t_s);
 

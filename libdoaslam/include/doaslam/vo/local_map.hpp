@@ -23,7 +23,6 @@ struct MapPoint {
   std::vector<std::pair<int, int>> observations;  // (keyframe id, keypoint index)
   int visible = 1;                                // frames it was predicted visible in
   int found = 1;                                  // frames it was matched in
-  int first_keyframe = 0;
   bool bad = false;
 };
 

@@ -29,6 +29,10 @@ struct ProjectionMatchOptions {
   int levels_above = 0;    // up to predicted level + levels_above
   std::size_t min_observations_in_mask = 2;  // a keypoint in the exclusion mask matches only
                                              // points observed by this many keyframes
+
+  /// Throws ConfigError unless 0 <= max_distance <= 256, 0 < ratio <= 1 and the level offsets are
+  /// >= 0.
+  void Validate() const;
 };
 
 /// Matches each projected point to the closest keypoint in its window; writes point_of_kp[k] =

@@ -27,14 +27,14 @@ struct RgbdOdometryOptions {
   OrbOptions orb;                         // feature extraction
   PoseOptimizerOptions pose;              // pose-only optimisation
   LocalBaOptions ba;                      // windowed bundle adjustment
-  bool local_ba = false;                  // windowed BA at every new keyframe (measured: no gain)
+  bool local_ba = false;                  // windowed BA at every new keyframe (ALGORITHMS.md §6.6)
   double virtual_baseline_m = 0.0773;     // bf / fx (ORB-SLAM2 TUM bf = 40 px m at fx 517)
   double close_depth_m = 3.09;            // ThDepth: close/far split (40 baselines)
   int min_init_features = 500;            // keypoints with depth needed to initialise, times the
                                           // share of the image outside the exclusion mask (>= 0.2)
   double motion_radius_px = 15.0;         // motion-model search radius at level 0 (RGB-D th)
   int min_motion_matches = 20;            // below this the motion search retries at 2x radius
-  double local_radius_px = 3.0;           // local-map search radius factor (RGB-D th)
+  double local_radius_factor = 3.0;       // local-map search radius, x 2.5 or 4 px (RGB-D th)
   int min_pose_inliers = 10;              // after motion-model or keyframe tracking
   int min_local_inliers = 30;             // after local-map tracking
   int keyframe_window = 10;               // keyframes whose points form the local map

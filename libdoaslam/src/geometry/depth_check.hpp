@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) doaslam authors
-// The check every fusion step makes of the depth image it is given.
+// The check every step makes of the depth image it is given (fusion, MakeFrame).
 #pragma once
 
 #include <string>
