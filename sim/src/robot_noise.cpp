@@ -28,16 +28,6 @@ struct Line {
 
 }  // namespace
 
-std::string ToString(RobotKind kind) {
-  return kind == RobotKind::kSmallWheeled ? "small-wheeled" : "large-wheeled";
-}
-
-RobotKind ParseRobotKind(const std::string& name) {
-  if (name == "small-wheeled") return RobotKind::kSmallWheeled;
-  if (name == "large-wheeled") return RobotKind::kLargeWheeled;
-  throw InputError("robot kind '" + name + "' is unknown (known: small-wheeled, large-wheeled)");
-}
-
 void RobotNoiseOptions::Validate() const {
   DOASLAM_CHECK_OPTION("RobotNoiseOptions", fs_hz, std::isfinite(fs_hz) && fs_hz > 0.0);
   DOASLAM_CHECK_OPTION("RobotNoiseOptions", wheel_radius_m,
@@ -59,8 +49,11 @@ void RobotNoiseOptions::Validate() const {
   DOASLAM_CHECK_OPTION("RobotNoiseOptions", jitter_corr, jitter_corr >= 0.0 && jitter_corr < 1.0);
 }
 
-RobotNoiseOptions RobotNoisePreset(RobotKind kind) {
-  if (kind == RobotKind::kSmallWheeled) return {};
+RobotNoiseOptions RobotNoisePreset(dataset::SoundProfile profile) {
+  if (profile == dataset::SoundProfile::kSilent) {
+    throw InputError("RobotNoisePreset: a silent robot makes no noise");
+  }
+  if (profile == dataset::SoundProfile::kSmallWheeled) return {};
   return {.wheel_radius_m = 0.08,
           .gear_ratio = 20.0,
           .pole_pairs = 7,

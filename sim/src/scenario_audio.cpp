@@ -30,11 +30,6 @@ std::uint64_t Seed(std::uint64_t seed, std::uint64_t salt) {
   return x ^ (x >> 31);
 }
 
-RobotNoiseOptions Preset(SoundProfile profile) {
-  return RobotNoisePreset(profile == SoundProfile::kLargeWheeled ? RobotKind::kLargeWheeled
-                                                                 : RobotKind::kSmallWheeled);
-}
-
 Eigen::Index NumSamples(const dataset::Scenario& s) {
   return static_cast<Eigen::Index>(std::floor(s.duration_s * s.audio.sample_rate_hz + 1e-9));
 }
@@ -69,7 +64,7 @@ AudioSignal SimulateScenarioAudio(const dataset::Scenario& s, const ScenarioMoti
     SoundSource source{.world_from_source =
                            SampleTrajectory([&](double t) { return motion.WorldFromRobot(i, t); },
                                             t0, t1, kPoseStep_s)};
-    RobotNoiseOptions options = Preset(s.robots[i].sound);
+    RobotNoiseOptions options = RobotNoisePreset(s.robots[i].sound);
     options.fs_hz = fs;
     options.seed = Seed(s.seed, 100 + i);
     source.signal = RobotNoise(SpeedProfile(source.world_from_source, 0.0, n, fs), options);
@@ -124,7 +119,7 @@ std::vector<dataset::DoaLabel> ScenarioDoaGroundTruth(const dataset::Scenario& s
     for (std::size_t i = 0; i < s.robots.size(); ++i) {
       const auto& robot = s.robots[i];
       if (robot.sound == SoundProfile::kSilent) continue;
-      const bool fan = Preset(robot.sound).fan_rpm > 0.0;
+      const bool fan = RobotNoisePreset(robot.sound).fan_rpm > 0.0;
       if (!fan && motion.robots[i].Velocity(t).norm() < kMinActiveSpeed_mps) continue;
       const Eigen::Vector3d p = array_from_world * motion.WorldFromRobot(i, t).translation();
       double azimuth_deg = std::atan2(p.y(), p.x()) * 180.0 / std::numbers::pi;

@@ -37,7 +37,7 @@ TEST(RobotNoise, WhineAtKinematicFrequency) {
 
 // Standing still leaves only the fan; equal seeds give identical output, different seeds differ.
 TEST(RobotNoise, SilentAtRestAndSeeded) {
-  RobotNoiseOptions o = RobotNoisePreset(RobotKind::kLargeWheeled);
+  RobotNoiseOptions o = RobotNoisePreset(dataset::SoundProfile::kLargeWheeled);
   o.fan_rpm = 0.0;
   EXPECT_EQ(RobotNoise(Eigen::VectorXd::Zero(1000), o).cwiseAbs().maxCoeff(), 0.0f);
   const Eigen::VectorXd ramp = Eigen::VectorXd::LinSpaced(8000, 0.0, 1.0);
@@ -69,9 +69,8 @@ TEST(RobotNoise, SpeedProfileAndBadInput) {
       },
       {"RobotNoiseOptions::tonal_db_spl_1m = inf", "violated: std::isfinite(tonal_db_spl_1m)"});
   ExpectErrorContaining<InputError>(
-      [] { ParseRobotKind("drone"); },
-      {"robot kind 'drone' is unknown", "(known: small-wheeled, large-wheeled)"});
-  EXPECT_EQ(ParseRobotKind(ToString(RobotKind::kLargeWheeled)), RobotKind::kLargeWheeled);
+      [] { RobotNoisePreset(dataset::SoundProfile::kSilent); },
+      {"RobotNoisePreset: a silent robot makes no noise"});
 }
 
 }  // namespace

@@ -64,6 +64,24 @@ double DoaLocalizer::Omega_radps(int band_index) const {
   return 2.0 * std::numbers::pi * Stft().BinFrequency_hz(Stft().first_bin + band_index);
 }
 
+Eigen::MatrixXd DoaLocalizer::PairPhases_rad() const {
+  const auto m = grid_.arrival_s.rows();
+  const auto num_pairs = m * (m - 1) / 2;
+  Eigen::MatrixXd phase(grid_.NumAzimuths(), Stft().NumBins() * num_pairs);
+  for (int b = 0; b < Stft().NumBins(); ++b) {
+    const double omega = Omega_radps(b);
+    Eigen::Index col = b * num_pairs;
+    for (Eigen::Index i = 0; i < m; ++i) {
+      for (Eigen::Index j = i + 1; j < m; ++j, ++col) {
+        for (int a = 0; a < grid_.NumAzimuths(); ++a) {
+          phase(a, col) = omega * (grid_.arrival_s(i, a) - grid_.arrival_s(j, a));
+        }
+      }
+    }
+  }
+  return phase;
+}
+
 void DoaLocalizer::CheckInput(const Eigen::Ref<const Eigen::MatrixXf>& samples) const {
   if (samples.rows() != NumMics()) {
     throw InputError("DoaLocalizer: " + std::to_string(samples.rows()) +

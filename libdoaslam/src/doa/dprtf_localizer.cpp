@@ -3,30 +3,16 @@
 #include "doaslam/doa/dprtf_localizer.hpp"
 
 #include <cmath>
-#include <numbers>
 
 namespace doaslam {
 
 namespace {
 
-// Free-field CGMM means, I x (F*K), column bin * K + pair (ALGORITHMS.md §3.1).
-Eigen::MatrixXf Templates(const CandidateGrid& grid, const StftOptions& stft, bool imaginary) {
-  const auto m = grid.arrival_s.rows();
-  const auto num_pairs = m * (m - 1) / 2;
-  Eigen::MatrixXf out(grid.NumAzimuths(), stft.NumBins() * num_pairs);
-  for (int b = 0; b < stft.NumBins(); ++b) {
-    const double omega = 2.0 * std::numbers::pi * stft.BinFrequency_hz(stft.first_bin + b);
-    Eigen::Index col = b * num_pairs;
-    for (Eigen::Index i = 0; i < m; ++i) {
-      for (Eigen::Index j = i + 1; j < m; ++j, ++col) {
-        for (int a = 0; a < grid.NumAzimuths(); ++a) {
-          const double phase = -omega * (grid.arrival_s(j, a) - grid.arrival_s(i, a));
-          out(a, col) = static_cast<float>(0.5 * (imaginary ? std::sin(phase) : std::cos(phase)));
-        }
-      }
-    }
-  }
-  return out;
+// Free-field CGMM means (ALGORITHMS.md §3.1): 0.5 cos or 0.5 sin of each pair phase.
+Eigen::MatrixXf Templates(const Eigen::MatrixXd& phase_rad, bool imaginary) {
+  return phase_rad.unaryExpr([imaginary](double p) {
+    return static_cast<float>(0.5 * (imaginary ? std::sin(p) : std::cos(p)));
+  });
 }
 
 }  // namespace
@@ -36,7 +22,7 @@ DprtfLocalizer::DprtfLocalizer(const ArrayGeometry& array, const StftOptions& st
                                const DprtfOptions& dprtf, const CgmmOptions& cgmm)
     : DoaLocalizer(array, stft, grid, peaks),
       estimator_(array.NumMics(), stft.NumBins(), dprtf),
-      cgmm_(Templates(Grid(), Stft(), false), Templates(Grid(), Stft(), true), cgmm,
+      cgmm_(Templates(PairPhases_rad(), false), Templates(PairPhases_rad(), true), cgmm,
             estimator_.NumPairs()) {
   const auto capacity = static_cast<std::size_t>(estimator_.NumBins() * estimator_.NumPairs());
   features_.value.reserve(capacity);

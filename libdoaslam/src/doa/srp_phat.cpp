@@ -20,21 +20,9 @@ SrpPhatLocalizer::SrpPhatLocalizer(const ArrayGeometry& array, const StftOptions
   const int f = Stft().NumBins();
   const int num_pairs = m * (m - 1) / 2;
   const int num_az = Grid().NumAzimuths();
-  steer_re_.resize(num_az, f * num_pairs);
-  steer_im_.resize(num_az, f * num_pairs);
-  for (int b = 0; b < f; ++b) {
-    const double omega = Omega_radps(b);
-    int col = b * num_pairs;
-    for (int i = 0; i < m; ++i) {
-      for (int j = i + 1; j < m; ++j, ++col) {
-        for (int a = 0; a < num_az; ++a) {
-          const double phase = omega * (Grid().arrival_s(i, a) - Grid().arrival_s(j, a));
-          steer_re_(a, col) = static_cast<float>(std::cos(phase));
-          steer_im_(a, col) = static_cast<float>(std::sin(phase));
-        }
-      }
-    }
-  }
+  const Eigen::MatrixXd phase_rad = PairPhases_rad();
+  steer_re_ = phase_rad.unaryExpr([](double p) { return static_cast<float>(std::cos(p)); });
+  steer_im_ = phase_rad.unaryExpr([](double p) { return static_cast<float>(std::sin(p)); });
   psi_re_.resize(f * num_pairs);
   psi_im_.resize(f * num_pairs);
   history_ = Eigen::MatrixXf::Zero(num_az, options_.window_frames);

@@ -70,6 +70,10 @@ class DoaLocalizer {
   /// Bin angular frequency 2 pi f_k of 0-based band index b.
   double Omega_radps(int band_index) const;
 
+  /// Free-field phase difference w_b (t_i(a) - t_j(a)) of every microphone pair i < j at every
+  /// band bin for every candidate a: I x (F*K), column b*K + pair (ALGORITHMS.md §3.1).
+  Eigen::MatrixXd PairPhases_rad() const;
+
  private:
   void CheckInput(const Eigen::Ref<const Eigen::MatrixXf>& samples) const;
 

@@ -11,15 +11,10 @@
 
 #include <Eigen/Core>
 
+#include "doaslam/dataset/scenario.hpp"
 #include "doaslam/geometry/stamped_pose.hpp"
 
 namespace doaslam::sim {
-
-enum class RobotKind { kSmallWheeled, kLargeWheeled };
-
-std::string ToString(RobotKind kind);
-/// "small-wheeled" or "large-wheeled"; throws InputError otherwise.
-RobotKind ParseRobotKind(const std::string& name);
 
 struct RobotNoiseOptions {
   double fs_hz = 16000.0;           // sample rate, Hz
@@ -43,8 +38,9 @@ struct RobotNoiseOptions {
   void Validate() const;
 };
 
-/// Parameters of a robot kind (levels are assumptions to tune, ALGORITHMS.md §7.4).
-RobotNoiseOptions RobotNoisePreset(RobotKind kind);
+/// Parameters of a sounding robot's noise (levels are assumptions to tune, ALGORITHMS.md §7.4);
+/// throws InputError for kSilent, which has none.
+RobotNoiseOptions RobotNoisePreset(dataset::SoundProfile profile);
 
 /// Source signal (SoundSource units: 4π·pressure at 1 m, Pa·m) for a speed profile in m/s, one
 /// value per output sample. Lines at or above Nyquist are left out. Same seed, same output.
