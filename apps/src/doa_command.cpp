@@ -55,9 +55,9 @@ void ParseBins(const std::string& text, StftOptions& stft) {
     throw InputError("--bins '" + text + "': expected LO:HI, 0-based bins such as 1:63");
   }
   if (stft.first_bin < 1 || stft.last_bin < stft.first_bin ||
-      stft.last_bin >= stft.frame_length / 2) {
+      stft.last_bin >= stft.frame_samples / 2) {
     throw InputError("--bins " + text + ": need 1 <= LO <= HI <= " +
-                     std::to_string(stft.frame_length / 2 - 1) + " (never DC or Nyquist)");
+                     std::to_string(stft.frame_samples / 2 - 1) + " (never DC or Nyquist)");
   }
 }
 

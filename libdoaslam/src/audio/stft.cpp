@@ -13,18 +13,18 @@ namespace doaslam {
 void StftOptions::Validate() const {
   const char* owner = "StftOptions";
   DOASLAM_CHECK_OPTION(owner, sample_rate_hz, std::isfinite(sample_rate_hz) && sample_rate_hz > 0);
-  DOASLAM_CHECK_OPTION(owner, frame_length, frame_length >= 4 && frame_length % 2 == 0);
-  DOASLAM_CHECK_OPTION(owner, hop_length, hop_length >= 1 && hop_length <= frame_length);
+  DOASLAM_CHECK_OPTION(owner, frame_samples, frame_samples >= 4 && frame_samples % 2 == 0);
+  DOASLAM_CHECK_OPTION(owner, hop_samples, hop_samples >= 1 && hop_samples <= frame_samples);
   DOASLAM_CHECK_OPTION(owner, first_bin, first_bin >= 1);
-  DOASLAM_CHECK_OPTION(owner, last_bin, last_bin >= first_bin && last_bin < frame_length / 2);
+  DOASLAM_CHECK_OPTION(owner, last_bin, last_bin >= first_bin && last_bin < frame_samples / 2);
 }
 
 Stft::Stft(int num_channels, const StftOptions& options)
-    : options_((options.Validate(), options)), fft_(options.frame_length) {
+    : options_((options.Validate(), options)), fft_(options.frame_samples) {
   if (num_channels < 1) {
     throw InputError("Stft: " + std::to_string(num_channels) + " channels; at least 1 is needed");
   }
-  const int n = options_.frame_length;
+  const int n = options_.frame_samples;
   ring_ = Eigen::MatrixXf::Zero(num_channels, n);
   // symmetric Hamming window, as MATLAB's hamming(N)
   window_.resize(n);
@@ -37,12 +37,12 @@ Stft::Stft(int num_channels, const StftOptions& options)
 }
 
 double Stft::FrameCentre_s(long long t) const {
-  return (static_cast<double>(t) * options_.hop_length + 0.5 * options_.frame_length) /
+  return (static_cast<double>(t) * options_.hop_samples + 0.5 * options_.frame_samples) /
          options_.sample_rate_hz;
 }
 
 void Stft::ComputeFrame() {
-  const int n = options_.frame_length;
+  const int n = options_.frame_samples;
   for (Eigen::Index m = 0; m < ring_.rows(); ++m) {
     // oldest sample first: the ring's write position holds the oldest column
     for (int i = 0; i < n; ++i) {

@@ -84,16 +84,16 @@ TEST(Stft, RejectsBadOptions) {
   nyquist.last_bin = 128;
   ExpectErrorContaining<ConfigError>(
       [&] { Stft(7, nyquist); },
-      {"StftOptions::last_bin = 128", "violated: last_bin >= first_bin && last_bin < frame_length / 2"});
+      {"StftOptions::last_bin = 128", "violated: last_bin >= first_bin && last_bin < frame_samples / 2"});
   StftOptions dc;
   dc.first_bin = 0;
   ExpectErrorContaining<ConfigError>([&] { Stft(7, dc); },
                                      {"StftOptions::first_bin = 0", "violated: first_bin >= 1"});
   StftOptions hop;
-  hop.hop_length = 300;
+  hop.hop_samples = 300;
   ExpectErrorContaining<ConfigError>(
       [&] { Stft(7, hop); },
-      {"StftOptions::hop_length = 300", "violated: hop_length >= 1 && hop_length <= frame_length"});
+      {"StftOptions::hop_samples = 300", "violated: hop_samples >= 1 && hop_samples <= frame_samples"});
   ExpectErrorContaining<InputError>([] { Stft(0, StftOptions{}); },
                                     {"Stft: 0 channels; at least 1 is needed"});
 }

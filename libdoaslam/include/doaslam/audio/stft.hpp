@@ -14,13 +14,13 @@ namespace doaslam {
 /// Analysis-only STFT of the DOA front end (ALGORITHMS.md §1): Hamming window, plain FFT.
 struct StftOptions {
   double sample_rate_hz = 16000.0;  // input rate; 16 kHz with 256/128 gives 125 frames/s
-  int frame_length = 256;           // window and FFT length N, samples (even)
-  int hop_length = 128;             // hop H between frames, samples
+  int frame_samples = 256;          // window and FFT length N, samples (even)
+  int hop_samples = 128;            // hop H between frames, samples
   int first_bin = 1;                // lowest 0-based bin kept (never DC)
   int last_bin = 63;                // highest 0-based bin kept, inclusive (< N/2, never Nyquist)
 
   int NumBins() const { return last_bin - first_bin + 1; }
-  double BinFrequency_hz(int k) const { return k * sample_rate_hz / frame_length; }
+  double BinFrequency_hz(int k) const { return k * sample_rate_hz / frame_samples; }
   /// Throws ConfigError naming the field that breaks a constraint.
   void Validate() const;
 };
@@ -41,10 +41,10 @@ class Stft {
   void Push(const Eigen::Ref<const Eigen::MatrixXf>& samples, OnFrame&& on_frame) {
     for (Eigen::Index j = 0; j < samples.cols(); ++j) {
       ring_.col(write_pos_) = samples.col(j);
-      write_pos_ = (write_pos_ + 1) % options_.frame_length;
+      write_pos_ = (write_pos_ + 1) % options_.frame_samples;
       ++num_samples_;
-      if (num_samples_ >= options_.frame_length && --until_next_frame_ == 0) {
-        until_next_frame_ = options_.hop_length;
+      if (num_samples_ >= options_.frame_samples && --until_next_frame_ == 0) {
+        until_next_frame_ = options_.hop_samples;
         ComputeFrame();
         on_frame(static_cast<const Eigen::MatrixXcf&>(spectrum_), FrameCentre_s(num_frames_));
         ++num_frames_;
