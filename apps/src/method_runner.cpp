@@ -194,6 +194,7 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
   const auto on_frame = [&](const RgbdInput& in, const PipelineFrame& f) {
         const std::size_t i = out.frames.size();
         out.frames.push_back(f.odometry);
+        out.dropped.push_back(f.dropped);
         if (f.odometry.state != vo::TrackingState::kNotInitialised) {
           out.trajectory.push_back({in.t_s, f.odometry.world_from_cam});
         }
@@ -244,7 +245,7 @@ StateCounts CountStates(const std::vector<vo::FrameResult>& frames) {
 std::string FrameStatsCsv(const RunOutput& output) {
   std::string csv = "frame,t_s,state,features,matched,inliers,local_points,keyframe,extract_ms,"
                     "track_ms,local_map_ms,mapping_ms,local_ba_ms,total_ms,inliers_on_moving,"
-                    "sounding_px,sounding_px_masked\n";
+                    "sounding_px,sounding_px_masked,dropped\n";
   char line[400];
   for (std::size_t i = 0; i < output.frames.size(); ++i) {
     const auto& r = output.frames[i];
@@ -262,7 +263,7 @@ std::string FrameStatsCsv(const RunOutput& output) {
     } else {
       csv += ',';
     }
-    csv += '\n';
+    csv += i < output.dropped.size() && output.dropped[i] ? ",1\n" : ",0\n";
   }
   return csv;
 }

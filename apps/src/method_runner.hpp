@@ -49,6 +49,7 @@ struct RunOutput {
   Trajectory trajectory;                      // camera-to-world, one pose per image from the
                                               // odometry's initialisation on
   std::vector<vo::FrameResult> frames;        // per image
+  std::vector<bool> dropped;                  // per image: dropped by the --realtime replay
   std::vector<std::optional<FrameTruth>> truth;  // per image; empty entries without a mask
   std::vector<dataset::DoaEstimate> doa;      // peaks of every DOA frame, sequence clock
   std::optional<dataset::DoaWeightTable> weights;  // with keep_weights and a DOA method

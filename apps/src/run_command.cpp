@@ -155,7 +155,9 @@ void RegisterRunCommand(CLI::App& app) {
                   "method with '+confirmed' (doaslam+confirmed) still matches map points that "
                   "two keyframes confirmed inside its mask");
   cmd->add_option("-o,--output", args->output, "TUM trajectory to write (camera-to-world)");
-  cmd->add_option("--stats", args->stats, "CSV of per-frame state, counts and stage times");
+  cmd->add_option("--stats", args->stats,
+                  "CSV of per-frame state, counts, stage times, inliers on moving objects, zone "
+                  "pixels and whether --realtime dropped the image");
   cmd->add_option("--calibration", args->calibration, "calibration.yaml to use instead of the folder's")
       ->check(CLI::ExistingFile);
   cmd->add_option("--masks", args->masks, "Folder for the exclusion mask of every image (PNG; doaslam eval mask scores them)");

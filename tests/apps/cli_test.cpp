@@ -3,13 +3,18 @@
 // The doaslam program as a user runs it: exit codes, messages, the info summary and eval.
 #include <cstdio>
 #include <filesystem>
+#include <initializer_list>
+#include <numbers>
 #include <string>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
 #include "doaslam/dataset/image_io.hpp"
 #include "doaslam/dataset/text_file.hpp"
+#include "doaslam/dataset/trajectory_io.hpp"
 
 #include "support/cli_run.hpp"
 #include "support/synthetic_sequence.hpp"
@@ -90,21 +95,83 @@ TEST(Cli, InfoOnBadInputExitsWith2AndNamesTheProblem) {
   EXPECT_TRUE(Contains(bad.output, "groundtruth.txt:2: expected 8 numbers, got 7")) << bad.output;
 }
 
-TEST(Cli, EvalAteAndRpeOnTheTumGroundTruth) {
+// Every position of the TUM ground truth moved 1 cm along x (orientations kept). Without alignment
+// each of the 497 pairs is exactly 1 cm apart: rmse, mean, median, min and max 0.010000 m, std 0.
+// The default SE(3) alignment takes a constant offset out (ATE 0), and the motions between poses
+// are unchanged by it (RPE 0): a shift of the whole trajectory is no error of its motion.
+TEST(Cli, EvalAteAndRpeOfAShiftedTumGroundTruth) {
+  doaslam::testing::TempDir tmp;
   const std::string gt = (kTumSlice / "groundtruth.txt").string();
-  const CliRun ate = Doaslam("eval ate " + gt + " " + gt);
-  ASSERT_EQ(ate.exit_code, 0) << ate.output;
-  EXPECT_TRUE(Contains(ate.output, "ate.rmse 0.000000 m")) << ate.output;
-  EXPECT_TRUE(Contains(ate.output, "ate.pairs 497")) << ate.output;
-  const CliRun json = Doaslam("eval ate " + gt + " " + gt + " --json");
-  ASSERT_EQ(json.exit_code, 0) << json.output;
-  for (const char* key : {"\"rmse\"", "\"mean\"", "\"median\"", "\"std\"", "\"min\"", "\"max\"", "\"pairs\": 497"}) {
-    EXPECT_TRUE(Contains(json.output, key)) << key << " in " << json.output;
+  doaslam::Trajectory shifted = doaslam::dataset::ReadTumTrajectory(gt);
+  ASSERT_EQ(shifted.size(), 497u);
+  for (auto& pose : shifted) pose.world_from_body.translation().x() += 0.01;
+  const std::string est = (tmp.Path() / "shifted.txt").string();
+  doaslam::dataset::WriteTumTrajectory(est, shifted);
+
+  const CliRun none = Doaslam("eval ate " + gt + " " + est + " --align none");
+  ASSERT_EQ(none.exit_code, 0) << none.output;
+  for (const char* line : {"ate.rmse 0.010000 m\n", "ate.mean 0.010000 m\n",
+                           "ate.median 0.010000 m\n", "ate.std 0.000000 m\n",
+                           "ate.min 0.010000 m\n", "ate.max 0.010000 m\n", "ate.pairs 497\n"}) {
+    EXPECT_TRUE(Contains(none.output, line)) << line << " in\n" << none.output;
   }
-  const CliRun rpe = Doaslam("eval rpe " + gt + " " + gt + " --delta 1 --delta-unit s");
+  const CliRun json = Doaslam("eval ate " + gt + " " + est + " --align none --json");
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  const auto j = nlohmann::json::parse(json.output);
+  for (const char* key : {"rmse", "mean", "median", "min", "max"}) {
+    EXPECT_NEAR(j.at(key).get<double>(), 0.01, 1e-9) << key << " in " << json.output;
+  }
+  EXPECT_NEAR(j.at("std").get<double>(), 0.0, 1e-9) << json.output;
+  EXPECT_EQ(j.at("pairs").get<int>(), 497) << json.output;
+  EXPECT_EQ(j.at("align").get<std::string>(), "none") << json.output;
+  const CliRun aligned = Doaslam("eval ate " + gt + " " + est);
+  ASSERT_EQ(aligned.exit_code, 0) << aligned.output;
+  EXPECT_TRUE(Contains(aligned.output, "ate.rmse 0.000000 m\n")) << aligned.output;
+
+  const CliRun rpe = Doaslam("eval rpe " + gt + " " + est + " --delta 1 --delta-unit s");
   ASSERT_EQ(rpe.exit_code, 0) << rpe.output;
-  EXPECT_TRUE(Contains(rpe.output, "rpe.trans.rmse 0.000000 m")) << rpe.output;
-  EXPECT_TRUE(Contains(rpe.output, "rpe.rot.rmse 0.000000 deg")) << rpe.output;
+  EXPECT_TRUE(Contains(rpe.output, "rpe.trans.rmse 0.000000 m\n")) << rpe.output;
+  EXPECT_TRUE(Contains(rpe.output, "rpe.rot.rmse 0.000000 deg\n")) << rpe.output;
+}
+
+// RPE compares the motion over --delta. Poses every 0.1 s from 0 to 3 s (31): the ground truth
+// moves along x at 0.5 m/s without turning, the estimate at 0.6 m/s. Over 1 s each estimated
+// motion is 0.6 m against 0.5 m: 0.1 m of translational error in every pair and no rotational
+// error. A second pair turns in place, the ground truth at 10 deg/s and the estimate at 12 deg/s:
+// 2 deg of rotational error in every pair and no translation. Pairs start on poses 0 to 19 (t to
+// t + 1 s); the one ending on the last pose is left out, as TUM's evaluate_rpe.py does: 20 pairs.
+TEST(Cli, EvalRpeOfAnEstimateWithAKnownMotionError) {
+  doaslam::testing::TempDir tmp;
+  // x at speed_mps and yaw at deg_per_s from the origin, every 0.1 s from 0 to 3 s
+  const auto write = [&](const std::string& name, double speed_mps, double deg_per_s) {
+    doaslam::Trajectory poses;
+    for (int k = 0; k <= 30; ++k) {
+      doaslam::StampedPose p{.t_s = 0.1 * k};
+      p.world_from_body.translation() = Eigen::Vector3d(speed_mps * p.t_s, 0.0, 0.0);
+      p.world_from_body.linear() =
+          Eigen::AngleAxisd(deg_per_s * p.t_s * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ())
+              .toRotationMatrix();
+      poses.push_back(p);
+    }
+    const auto file = tmp.Path() / name;
+    doaslam::dataset::WriteTumTrajectory(file, poses);
+    return file.string();
+  };
+  // `eval rpe GT EST` over 1 s prints every line of `expected`
+  const auto expect_rpe = [](const std::string& gt, const std::string& est,
+                             std::initializer_list<const char*> expected) {
+    const CliRun run = Doaslam("eval rpe " + gt + " " + est + " --delta 1 --delta-unit s");
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    for (const char* line : expected) {
+      EXPECT_TRUE(Contains(run.output, line)) << line << " in\n" << run.output;
+    }
+  };
+  expect_rpe(write("line_gt.txt", 0.5, 0.0), write("line_est.txt", 0.6, 0.0),
+             {"rpe.trans.rmse 0.100000 m\n", "rpe.trans.min 0.100000 m\n",
+              "rpe.trans.max 0.100000 m\n", "rpe.rot.rmse 0.000000 deg\n", "rpe.pairs 20\n"});
+  expect_rpe(write("spin_gt.txt", 0.0, 10.0), write("spin_est.txt", 0.0, 12.0),
+             {"rpe.rot.rmse 2.000000 deg\n", "rpe.rot.min 2.000000 deg\n",
+              "rpe.rot.max 2.000000 deg\n", "rpe.trans.rmse 0.000000 m\n", "rpe.pairs 20\n"});
 }
 
 TEST(Cli, EvalRejectsBadInputWithExit2) {

@@ -4,7 +4,10 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -82,13 +85,44 @@ TEST(LeaderboardCli, SimulatedSequenceAllTablesReportAndCache) {
 }
 
 // A method a sequence cannot serve (doaslam on the TUM slice: no audio, no array) is a result of
-// the leaderboard, not bad input: its cell says `failed` and the other methods are scored.
+// the leaderboard, not bad input: its cell says `failed` and the other methods are scored. vo's
+// cell is its ATE RMSE, in bold as the best (the only) one, within the 1.5 cm that the odometry
+// reaches on the slice (TumSliceVo.AteBelowOnePointFiveCentimetresAndNoLostFrame), and it is the
+// ate_rmse_m of vo's row in leaderboard.csv, rounded to the table's four decimals.
 TEST(LeaderboardCli, AMethodTheSequenceCannotServeIsAFailedRun) {
   doaslam::testing::TempDir tmp;
   const CliRun run = Doaslam("leaderboard " + kTumSlice.string() + " --methods vo,doaslam -o " +
                              (tmp.Path() / "r").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_NE(run.output.find("| tum_fr1_xyz_120 | **0.0113** | failed |"), std::string::npos) << run.output;
+  // the sequence's row of the ATE table: | tum_fr1_xyz_120 | **vo's ATE** | doaslam's cell |
+  const std::regex table_row(R"(\n\| tum_fr1_xyz_120 \| \*\*(\d+\.\d{4})\*\* \| (\S+) \|\n)");
+  std::smatch cells;
+  ASSERT_TRUE(std::regex_search(run.output, cells, table_row)) << run.output;
+  const std::string vo_cell = cells[1].str();
+  EXPECT_LE(std::stod(vo_cell), 0.015) << run.output;
+  EXPECT_EQ(cells[2].str(), "failed") << run.output;
+
+  // leaderboard.csv: sequence,scenario,method,status,ate_rmse_m,... (no scenario: not simulated)
+  std::map<std::string, std::vector<std::string>> rows;  // by method
+  std::istringstream csv(Read(tmp.Path() / "r" / "leaderboard.csv"));
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  ASSERT_EQ(line.rfind("sequence,scenario,method,status,ate_rmse_m,", 0), 0u) << line;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> fields;
+    std::istringstream row(line);
+    for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
+    ASSERT_GE(fields.size(), 5u) << line;
+    EXPECT_EQ(fields[0], "tum_fr1_xyz_120") << line;
+    rows[fields[2]] = fields;
+  }
+  ASSERT_EQ(rows.size(), 2u);
+  ASSERT_TRUE(rows.contains("vo") && rows.contains("doaslam"));
+  EXPECT_EQ(rows["vo"][3], "ok");
+  // the table rounds to four decimals (half a last digit: 5e-5 m), the csv to six digits
+  EXPECT_NEAR(std::stod(rows["vo"][4]), std::stod(vo_cell), 5e-5 + 1e-7) << "csv " << rows["vo"][4];
+  EXPECT_EQ(rows["doaslam"][3], "failed");
+  EXPECT_EQ(rows["doaslam"][4], "") << "a failed run has no ATE";
   EXPECT_TRUE(std::filesystem::exists(tmp.Path() / "r" / "report.html"));
 }
 

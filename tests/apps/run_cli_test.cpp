@@ -2,16 +2,23 @@
 // Copyright (c) doaslam authors
 // `doaslam run --method vo` end to end on the TUM slice, and its input checks (exit code 2);
 // `doaslam run --doa` with a weight map from `doaslam doa`.
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <regex>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "support/cli_run.hpp"
 #include "doaslam/dataset/calibration.hpp"
+#include "doaslam/dataset/sequence.hpp"
 #include "doaslam/dataset/trajectory_io.hpp"
+#include "doaslam/dataset/tum_list.hpp"
 #include "support/temp_dir.hpp"
 #include "support/tum_slice.hpp"
 
@@ -185,23 +192,51 @@ TEST(RunCli, OutputsIntoTheInputSequenceAreRefused) {
   EXPECT_TRUE(std::filesystem::exists(seq / "vo.txt"));
 }
 
+// A depth scale of 5 units/m instead of the slice's 5000 makes the depth 1000x too large. The run
+// names the first depth image's median depth (over every 4th pixel of every 4th row, as the check
+// samples it; computed here from the slice read with that calibration), the accepted range and the
+// calibration file to fix.
 TEST(RunCli, WrongDepthScaleExitsWith2AndNamesIt) {
   testing::TempDir dir;
   const auto calib = CalibrationWith(dir, 5.0, 640);  // depth 1000x too large
   const CliRun run = Doaslam("run " + kTumSlice.string() + " --method vo --calibration " +
                                 calib.string() + " -o " + (dir.Path() / "t.txt").string());
   EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_TRUE(Contains(run.output, "depth_scale")) << run.output;
+  const auto seq = dataset::Sequence::Open(kTumSlice, {.calibration = calib});
+  const cv::Mat depth_m = seq.LoadDepth_m(0);
+  std::vector<float> valid;
+  for (int v = 0; v < depth_m.rows; v += 4) {
+    for (int u = 0; u < depth_m.cols; u += 4) {
+      if (depth_m.at<float>(v, u) > 0.f) valid.push_back(depth_m.at<float>(v, u));
+    }
+  }
+  ASSERT_FALSE(valid.empty());
+  std::nth_element(valid.begin(), valid.begin() + static_cast<long>(valid.size() / 2), valid.end());
+  const float median_m = valid[valid.size() / 2];
+  EXPECT_GT(median_m, 20.f) << "a room's depth at a 1000x scale";
+  char median[32];
+  std::snprintf(median, sizeof(median), "%.4g", median_m);
+  EXPECT_TRUE(Contains(run.output, "sequence '" + kTumSlice.string() + "': median depth of " +
+                                       seq.Frames()[0].depth_path + " is " + median +
+                                       " m, outside 0.05..20 m; check depth_scale in the "
+                                       "calibration (" + calib.string() + ")"))
+      << run.output;
   EXPECT_FALSE(std::filesystem::exists(dir.Path() / "t.txt"));
 }
 
+// A calibration 320 px wide against the slice's 640x480 images: the first colour image of rgb.txt,
+// its size and the calibration's, with the file that says so.
 TEST(RunCli, ImageSizeDifferentFromCalibrationExitsWith2) {
   testing::TempDir dir;
   const auto calib = CalibrationWith(dir, 5000.0, 320);
   const CliRun run = Doaslam("run " + kTumSlice.string() + " --method vo --calibration " +
                                 calib.string() + " -o " + (dir.Path() / "t.txt").string());
   EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_TRUE(Contains(run.output, "640x480")) << run.output;
+  const auto first_rgb = kTumSlice / dataset::ReadTumList(kTumSlice / "rgb.txt").front().path;
+  EXPECT_TRUE(Contains(run.output, "'" + first_rgb.string() + "' is 640x480 but the calibration (" +
+                                       calib.string() + ") says 320x480"))
+      << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.Path() / "t.txt"));
 }
 
 TEST(RunCli, SequenceWithoutDepthExitsWith2) {
@@ -242,16 +277,26 @@ TEST(RunCli, DoaWeightMapReproducesTheRunOnTheAudio) {
   run("peaks", " --doa " + peaks.string());
   ASSERT_GT(CountLines(dir.Path() / "audio.txt"), 50);
   EXPECT_EQ(from_map, on_audio);
-  // the masked pixels of the sounding robot (last column of the stats) are the same with the
-  // map, not with the peaks alone
+  // the masked pixels of the sounding robot (column sounding_px_masked of the stats) are the
+  // same with the map, not with the peaks alone
   const auto masked_px = [&](const std::string& name) {
     std::ifstream in(dir.Path() / (name + ".csv"));
+    const auto cells_of = [](const std::string& line) {
+      std::vector<std::string> cells;
+      std::stringstream fields(line);
+      for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+      return cells;
+    };
     std::string line;
     std::getline(in, line);
+    const auto header = cells_of(line);
+    const auto column = static_cast<std::size_t>(
+        std::find(header.begin(), header.end(), "sounding_px_masked") - header.begin());
+    EXPECT_LT(column, header.size()) << line;
     long long total = 0;
     while (std::getline(in, line)) {
-      const auto comma = line.rfind(',');
-      if (comma + 1 < line.size()) total += std::stoll(line.substr(comma + 1));
+      const auto cells = cells_of(line);
+      if (column < cells.size() && !cells[column].empty()) total += std::stoll(cells[column]);
     }
     return total;
   };
@@ -289,19 +334,45 @@ TEST(RunCli, DoaWeightMapReproducesTheRunOnTheAudio) {
       << unheard.output;
 }
 
-// Replayed at sensor rate the run reports its dropped images. Images are due once the audio of
-// their interval has come in, so a machine that keeps up drops none (a few on a loaded one).
+// Replayed at sensor rate the run reports its dropped images: "realtime: N of 90 images dropped"
+// (3 s at 30 Hz), and N is the number of rows with dropped = 1 in --stats. How many are dropped
+// depends on how fast the machine is, so N itself is not bounded here. A dropped image has no
+// odometry time (total_ms 0) and no mask, so its zone score (sounding_px, sounding_px_masked) is
+// empty.
 TEST(RunCli, RealtimeReportsDroppedImages) {
   testing::TempDir dir;
   const auto seq = dir.Path() / "mo3";
   ASSERT_EQ(Doaslam("simulate mo3 --duration 3 --width 320 --height 240 -o " + seq.string()).exit_code, 0);
+  const auto stats = dir.Path() / "live.csv";
   const CliRun live = Doaslam("run " + seq.string() + " --method doaslam --realtime -o " +
-                              (dir.Path() / "live.txt").string());
+                              (dir.Path() / "live.txt").string() + " --stats " + stats.string());
   ASSERT_EQ(live.exit_code, 0) << live.output;
-  const auto at = live.output.find("realtime: ");
-  ASSERT_NE(at, std::string::npos) << live.output;
-  EXPECT_TRUE(Contains(live.output.substr(at), " of 90 images dropped")) << live.output;
-  EXPECT_LE(std::stoi(live.output.substr(at + 10)), 9) << live.output;
+  const std::regex line(R"(\nrealtime: (\d+) of 90 images dropped\n)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(live.output, m, line)) << live.output;
+  const int reported = std::stoi(m[1].str());
+
+  std::ifstream in(stats);
+  std::string row;
+  ASSERT_TRUE(std::getline(in, row));
+  ASSERT_EQ(row, "frame,t_s,state,features,matched,inliers,local_points,keyframe,extract_ms,"
+                 "track_ms,local_map_ms,mapping_ms,local_ba_ms,total_ms,inliers_on_moving,"
+                 "sounding_px,sounding_px_masked,dropped");
+  int rows = 0, dropped = 0;
+  while (std::getline(in, row)) {
+    std::vector<std::string> cells;
+    std::stringstream fields(row);
+    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 18u) << row;
+    ++rows;
+    ASSERT_TRUE(cells[17] == "0" || cells[17] == "1") << row;
+    if (cells[17] == "0") continue;
+    ++dropped;
+    EXPECT_EQ(cells[13], "0.000") << row;
+    EXPECT_TRUE(cells[15].empty() && cells[16].empty()) << row;
+  }
+  EXPECT_EQ(rows, 90);
+  EXPECT_EQ(reported, dropped) << live.output;
 }
 
 }  // namespace

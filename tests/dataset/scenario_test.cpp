@@ -45,26 +45,74 @@ std::string Edited(const std::string& from, const std::string& to) {
   return text.replace(pos, from.size(), to);
 }
 
+// Every value kScenario writes is read into its field; the robots' sound and the kind of each
+// motion follow from the model and the motion key.
 TEST(Scenario, ReadsEveryField) {
   TempDir dir;
   const Scenario s = ReadScenario(dir.Write("tiny.yaml", kScenario));
   EXPECT_EQ(s.name, "tiny");
+  EXPECT_EQ(s.duration_s, 2.0);
   EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.room.size_m, Eigen::Vector3d(6, 5, 3));
   EXPECT_EQ(s.room.t60_s, 0.3);
+  EXPECT_FALSE(s.room.absorption.has_value());
+  EXPECT_EQ(s.room.floor.rgb, Eigen::Vector3d(0.5, 0.4, 0.3));
   EXPECT_EQ(s.room.floor.texture, TextureKind::kChecker);
+  EXPECT_EQ(s.room.floor.tile_m, 0.5);
+
   ASSERT_EQ(s.clutter.size(), 2u);
-  EXPECT_EQ(s.clutter[1].kind, ClutterKind::kPoster);
+  const ClutterSpec& box = s.clutter[0];
+  EXPECT_EQ(box.kind, ClutterKind::kBox);
+  EXPECT_EQ(box.position_m, Eigen::Vector2d(1, 1));
+  EXPECT_EQ(box.size_m, Eigen::Vector3d(0.4, 0.4, 0.8));
+  EXPECT_EQ(box.yaw_deg, 30.0);
+  EXPECT_EQ(box.wall, "");
+  const ClutterSpec& poster = s.clutter[1];
+  EXPECT_EQ(poster.kind, ClutterKind::kPoster);
+  EXPECT_EQ(poster.wall, "y=Ly");
+  EXPECT_EQ(poster.position_m, Eigen::Vector2d(3, 1.5));  // along the wall, height
+  EXPECT_EQ(poster.size_m, Eigen::Vector3d(1, 0, 0.6));   // width, -, height
+
   ASSERT_EQ(s.robots.size(), 3u);
-  EXPECT_EQ(s.robots[0].model, RobotModel::kAgv);
-  EXPECT_EQ(s.robots[0].sound, SoundProfile::kLargeWheeled);
-  EXPECT_EQ(s.robots[1].sound, SoundProfile::kSilent);
-  EXPECT_EQ(s.robots[1].motion.kind, MotionKind::kPath);
-  EXPECT_TRUE(s.robots[1].motion.loop);
-  EXPECT_EQ(s.robots[2].motion.kind, MotionKind::kRandomWalk);
+  const RobotSpec& a = s.robots[0];
+  EXPECT_EQ(a.name, "a");
+  EXPECT_EQ(a.model, RobotModel::kAgv);
+  EXPECT_EQ(a.sound, SoundProfile::kLargeWheeled);  // the agv's own
+  EXPECT_EQ(a.motion.kind, MotionKind::kWaypoints);
+  ASSERT_EQ(a.motion.waypoints.size(), 2u);
+  EXPECT_EQ(a.motion.waypoints[0], (Waypoint{.t_s = 0, .xy_m = {2, 2}}));  // no yaw: unset
+  EXPECT_EQ(a.motion.waypoints[1], (Waypoint{.t_s = 2, .xy_m = {3, 2}}));
+  const RobotSpec& b = s.robots[1];
+  EXPECT_EQ(b.name, "b");
+  EXPECT_EQ(b.model, RobotModel::kSparkT);  // the default model
+  EXPECT_EQ(b.sound, SoundProfile::kSilent);
+  EXPECT_EQ(b.motion.kind, MotionKind::kPath);
+  ASSERT_EQ(b.motion.waypoints.size(), 2u);
+  EXPECT_EQ(b.motion.waypoints[0].xy_m, Eigen::Vector2d(1, 3));
+  EXPECT_EQ(b.motion.waypoints[1].xy_m, Eigen::Vector2d(4, 3));
+  EXPECT_EQ(b.motion.speed_mps, 0.5);
+  EXPECT_TRUE(b.motion.loop);
+  const RobotSpec& c = s.robots[2];
+  EXPECT_EQ(c.name, "c");
+  EXPECT_EQ(c.model, RobotModel::kBox);
+  EXPECT_EQ(c.motion.kind, MotionKind::kRandomWalk);
+  ASSERT_EQ(c.motion.waypoints.size(), 1u);
+  EXPECT_EQ(c.motion.waypoints[0].xy_m, Eigen::Vector2d(4, 4));  // start_m
+  EXPECT_EQ(c.motion.seed, 3u);
+
+  EXPECT_EQ(s.rig.camera_pitch_deg, 5.0);
   EXPECT_EQ(s.rig.motion.kind, MotionKind::kStatic);
+  ASSERT_EQ(s.rig.motion.waypoints.size(), 1u);
+  EXPECT_EQ(s.rig.motion.waypoints[0].xy_m, Eigen::Vector2d(3, 0.8));
+  EXPECT_EQ(s.rig.motion.waypoints[0].yaw_deg, 90.0);
+
   EXPECT_EQ(s.camera.width, 160);
-  // fovy from fy: 2 atan(H / (2 fy)) (ALGORITHMS.md §7.8)
+  EXPECT_EQ(s.camera.height, 120);
+  EXPECT_EQ(s.camera.rate_hz, 10.0);
+  // fx = fy = 100 become the field of view, 2 atan(H / (2 fy)) (ALGORITHMS.md §7.8); cx and cy
+  // are only checked, as the centre (W - 1) / 2 and (H - 1) / 2 that MuJoCo renders
   EXPECT_NEAR(s.camera.fovy_deg, 2.0 * std::atan(0.6) * 180.0 / 3.14159265358979, 1e-9);
+  EXPECT_EQ(s.audio.ambient_db_spl, 25.0);
   EXPECT_FALSE(s.audio.sensor_noise);
   EXPECT_EQ(s.source_text, kScenario);
 }

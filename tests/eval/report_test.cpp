@@ -79,10 +79,14 @@ TEST(Report, TextLinesBecomeEscapedParagraphs) {
 }
 
 // Opens the report in headless Chromium (Debian's chromium package): it must load, keep its plots
-// in the rendered DOM, and paint a page that is not blank.
+// in the rendered DOM, and paint a page that is not blank. scripts/setup.sh installs chromium with
+// the other packages, so a machine set up by it has one: a missing browser fails the test rather
+// than skipping it, which would leave the report unchecked without anyone noticing.
 TEST(Report, RendersInHeadlessChromium) {
   const std::string chromium = DOASLAM_CHROMIUM;  // found by CMake
-  if (chromium.empty()) GTEST_SKIP() << "chromium was not found at configure time (scripts/setup.sh installs it)";
+  ASSERT_FALSE(chromium.empty())
+      << "chromium was not found at configure time: install the Debian package chromium "
+         "(scripts/setup.sh does), then configure the build again";
   doaslam::testing::TempDir tmp;
   const auto page = tmp.Write("report.html", MakeReport());
   const std::string flags =

@@ -71,6 +71,9 @@ TEST(SimulateCli, BuiltinNameWinsOverAFolderOfThatName) {
   EXPECT_TRUE(fs::is_regular_file(dir.Path() / "seq" / "rgb.txt"));
 }
 
+// Each error names what is wrong: the file, line and key of a misspelt key, the missing file, the
+// unknown name, the overridden value (and that it came from the command line), and the option
+// given alone. None of them leaves anything behind.
 TEST(SimulateCli, BadInputExitsWith2AndWritesNothing) {
   TempDir dir;
   std::string text = kScenario;
@@ -79,18 +82,24 @@ TEST(SimulateCli, BadInputExitsWith2AndWritesNothing) {
   const fs::path out = dir.Path() / "seq";
   CliRun run = Doaslam("simulate " + file.string() + " -o " + out.string());
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_TRUE(Contains(run.output, "bad.yaml:4")) << run.output;
-  EXPECT_TRUE(Contains(run.output, "unknown key 'speed_mp'")) << run.output;
-  run = Doaslam("simulate " + (dir.Path() / "missing.yaml").string() + " -o " + out.string());
+  EXPECT_TRUE(
+      Contains(run.output, file.string() + ":4: unknown key 'speed_mp' in robots[0].motion.path"))
+      << run.output;
+  const fs::path missing = dir.Path() / "missing.yaml";
+  run = Doaslam("simulate " + missing.string() + " -o " + out.string());
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_TRUE(Contains(run.output, "missing.yaml")) << run.output;
+  EXPECT_TRUE(Contains(run.output, "cannot open '" + missing.string() + "'")) << run.output;
   run = Doaslam("simulate sp9 -o " + out.string());
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_TRUE(Contains(run.output, "unknown built-in scenario 'sp9'")) << run.output;
+  EXPECT_TRUE(Contains(run.output, "unknown built-in scenario 'sp9' (known: sp1,")) << run.output;
   run = Doaslam("simulate sp1 -o " + out.string() + " --duration -1");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_TRUE(Contains(run.output, "duration_s")) << run.output;
-  EXPECT_EQ(Doaslam("simulate sp1 -o " + out.string() + " --width 64").exit_code, 2);
+  EXPECT_TRUE(Contains(run.output, "scenario 'sp1': duration_s = -1 must be positive (after the "
+                                   "command-line overrides duration_s=-1.000000)"))
+      << run.output;
+  run = Doaslam("simulate sp1 -o " + out.string() + " --width 64");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(Contains(run.output, "simulate: give --width and --height together")) << run.output;
   EXPECT_FALSE(fs::exists(out));
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.Path()), fs::directory_iterator()), 1);
 }

@@ -51,16 +51,19 @@ struct MethodRun {
   PipelineTimings timings;
 };
 
+// image k is stamped k * interval_s (the rendered images are 1/30 s apart along the path; a longer
+// interval replays the same images more slowly)
 MethodRun RunMethod(const std::string& method, const PipelineOptions& options = {}, bool with_audio = true,
-                    bool with_oracle = true, int frames = kFrames, double audio_start_s = 0.0) {
+                    bool with_oracle = true, int frames = kFrames, double audio_start_s = 0.0,
+                    double interval_s = 1.0 / 30.0) {
   FusionPipeline pipeline(ParseMethod(method), kCam, AzureKinectCamFromArray(), AzureKinectArray(), options);
   int next = 0;
   MethodRun run;
   run.timings = pipeline.Run(
-      with_audio ? &Data().audio : nullptr, audio_start_s, 1.0 / 30.0,
+      with_audio ? &Data().audio : nullptr, audio_start_s, interval_s,
       [&](RgbdInput& in) {
         if (next >= frames) return false;
-        in.t_s = next / 30.0;
+        in.t_s = next * interval_s;
         in.image = Data().images[static_cast<std::size_t>(next)].gray;
         in.depth_m = Data().images[static_cast<std::size_t>(next)].depth_m;
         if (with_oracle) {
@@ -258,6 +261,9 @@ TEST(FusionPipeline, RealtimeDropsAnImageTheVisionThreadIsLateFor) {
     }
     if (!f.dropped) continue;
     ++dropped;
+    // an image before the stall is dropped only if the vision thread reaches it more than one
+    // interval after it is due, i.e. if tracking the image before it took over two intervals
+    // (0.4 s, against tens of milliseconds)
     EXPECT_GE(k, 5u) << "only images from the stall on are late";
     EXPECT_EQ(f.odometry.stats.total_ms, 0.0);
     EXPECT_TRUE(f.odometry.inlier_px.empty());
@@ -267,16 +273,37 @@ TEST(FusionPipeline, RealtimeDropsAnImageTheVisionThreadIsLateFor) {
 }
 
 // Audio that starts before the camera is replayed from its own start: the image at t is due when
-// the audio up to t has been heard, not half a second later (every image would then be late).
+// the audio up to t has been heard, not half a second later. The sensor clock starts with the
+// audio, 0.5 s before the first image; image k (at k * 0.2 s) is due L = 0.1 s + one chunk (1024
+// samples, 64 ms) after its timestamp, at 0.5 + 0.2 k + 0.164 s, and is dropped if the vision
+// thread reaches it more than one interval after that. It reaches image k + 1 when it is done with
+// image k, or at its due time if sooner; so at 5 Hz an image is dropped only if the one before it
+// took more than two intervals (0.4 s) from its due time to be done: waiting for the rest of its
+// audio (at most a chunk and a DOA frame) and its mask and odometry (tens of milliseconds). None
+// is. With the audio replayed behind the images instead, each image's audio would come 0.5 s
+// after the image is due, more than the interval, and the image after each one that waited for
+// it would be dropped.
 TEST(FusionPipeline, RealtimeAudioStartingFirstKeepsImagesOnTime) {
   PipelineOptions options;
   options.realtime = true;
-  const MethodRun run = RunMethod("doaslam", options, true, true, /*frames=*/15, /*audio_start_s=*/-0.5);
-  EXPECT_EQ(run.frames.size(), 15u);
-  // with the clocks apart all but the first were dropped; a slow or loaded machine may drop a few
-  // at 30 Hz (doaslam runs at about 35 images/s on the slowest 2-core machine measured)
-  EXPECT_LE(run.timings.dropped, 5u);
-  EXPECT_GE(run.timings.wall_s, 0.5 + 14.0 / 30.0);
+  constexpr double kInterval_s = 0.2;
+  constexpr int kImages = 6;  // 0 to 1.0 s, within the recording (-0.5 to 1.0 s)
+  const MethodRun run =
+      RunMethod("doaslam", options, true, true, kImages, /*audio_start_s=*/-0.5, kInterval_s);
+  ASSERT_EQ(run.frames.size(), static_cast<std::size_t>(kImages));
+  EXPECT_EQ(run.timings.images, static_cast<std::size_t>(kImages));
+  EXPECT_EQ(run.timings.dropped, 0u);
+  for (std::size_t k = 0; k < run.frames.size(); ++k) {
+    EXPECT_FALSE(run.frames[k].dropped) << "image " << k;
+    // the odometry starts 0.8 s after the audio (at 0.3 s): images 2 to 5 were tracked
+    if (k >= 2) {
+      EXPECT_GT(run.frames[k].odometry.stats.total_ms, 0.0) << "image " << k;
+    }
+  }
+  // the vision thread sleeps until the last image is due: 0.5 s of audio before the first image,
+  // the images' span, and L
+  const double latency_s = 0.5 * kInterval_s + options.audio_chunk_samples / kFs;
+  EXPECT_GE(run.timings.wall_s, 0.5 + (kImages - 1) * kInterval_s + latency_s);
 }
 
 // Replaying at sensor rate cannot finish before the images' time span has passed.
