@@ -3,8 +3,12 @@
 // PnP RANSAC with an SQPnP refit (ALGORITHMS.md §6.3).
 #include "doaslam/vo/pnp_ransac.hpp"
 
+#include <string>
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
+
+#include "doaslam/error.hpp"
 
 namespace doaslam::vo {
 
@@ -12,8 +16,12 @@ std::optional<PnpRansacResult> SolvePnpRansac(const std::vector<Eigen::Vector3d>
                                               const std::vector<Eigen::Vector2d>& uv,
                                               const PinholeCamera& camera, double reprojection_px,
                                               int iterations, int min_inliers) {
+  if (p_in_world.size() != uv.size()) {
+    throw InputError("SolvePnpRansac: " + std::to_string(p_in_world.size()) + " points but " +
+                     std::to_string(uv.size()) + " pixels");
+  }
   const int n = static_cast<int>(p_in_world.size());
-  if (n < 5 || n != static_cast<int>(uv.size())) return std::nullopt;
+  if (n < 5) return std::nullopt;
   std::vector<cv::Point3d> object;
   std::vector<cv::Point2d> image;
   for (int i = 0; i < n; ++i) {

@@ -4,11 +4,17 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 
+#include "doaslam/error.hpp"
+#include "support/expect_error.hpp"
+
 namespace doaslam::vo {
 namespace {
+
+using doaslam::testing::ExpectErrorContaining;
 
 // the sp scenarios' camera: 60 deg vertical field of view at 640 x 480
 PinholeCamera SimCamera() {
@@ -91,12 +97,15 @@ TEST(SolvePnpRansac, LeavesWrongCorrespondencesOut) {
   EXPECT_GE(pnp->inliers.size(), 90u);
 }
 
-TEST(SolvePnpRansac, TooFewOrMismatchedCorrespondencesGiveNothing) {
+TEST(SolvePnpRansac, TooFewCorrespondencesGiveNothingAndMismatchedOnesAreAnError) {
   std::mt19937 rng(3);
   Correspondences c = FloorView(SomePose(), 0.02, rng);
   EXPECT_FALSE(SolvePnpRansac(c.p_in_world, c.uv, SimCamera(), 3.0, 200, 200).has_value());
   c.uv.pop_back();
-  EXPECT_FALSE(SolvePnpRansac(c.p_in_world, c.uv, SimCamera(), 3.0, 200, 10).has_value());
+  ExpectErrorContaining<InputError>(
+      [&] { SolvePnpRansac(c.p_in_world, c.uv, SimCamera(), 3.0, 200, 10); },
+      {"SolvePnpRansac: " + std::to_string(c.p_in_world.size()) + " points but " +
+       std::to_string(c.uv.size()) + " pixels"});
   c.p_in_world.resize(4);
   c.uv.resize(4);
   EXPECT_FALSE(SolvePnpRansac(c.p_in_world, c.uv, SimCamera(), 3.0, 200, 4).has_value());

@@ -22,7 +22,8 @@ struct PnpRansacResult {
 /// Levenberg-Marquardt) can land on a pose that puts the points behind the camera when they lie
 /// near a plane (a floor with a few centimetres of relief); SQPnP keeps them in front. Inliers are
 /// the consensus correspondences in front of the refitted pose. Empty when RANSAC finds no model or
-/// fewer than `min_inliers` inliers remain. `uv` are undistorted pixels.
+/// fewer than `min_inliers` inliers remain (or there are fewer than 5 correspondences); InputError
+/// when `p_in_world` and `uv` differ in size. `uv` are undistorted pixels.
 std::optional<PnpRansacResult> SolvePnpRansac(const std::vector<Eigen::Vector3d>& p_in_world,
                                               const std::vector<Eigen::Vector2d>& uv,
                                               const PinholeCamera& camera, double reprojection_px,
