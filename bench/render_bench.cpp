@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) doaslam authors
-// One rendered 640x480 RGB-D frame of the built-in `mo1` scenario (issue goal: >= 60 frames/s
-// on one core), without and with the instance-mask pass.
+// One rendered 640x480 RGB-D frame of the built-in `mo1` scenario (goal: >= 60 frames/s on one
+// core), without and with the instance-mask pass. llvmpipe rasterises with one thread per core
+// unless LP_NUM_THREADS says otherwise, so the program asks for one (an LP_NUM_THREADS already set
+// wins).
+#include <cstdlib>
+
 #include <benchmark/benchmark.h>
 
 #include "doaslam/dataset/scenario.hpp"
@@ -10,6 +14,9 @@
 #include "doaslam/sim/scene_model.hpp"
 
 namespace {
+
+// set before the first OSMesa context is made, which is when llvmpipe reads it
+[[maybe_unused]] const bool kOneRasterThread = setenv("LP_NUM_THREADS", "1", 0) == 0;
 
 void BM_RenderMo1(benchmark::State& state) {
   const bool with_mask = state.range(0) != 0;

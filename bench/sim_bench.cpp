@@ -105,7 +105,7 @@ void BM_SynthesizeMovingSources(benchmark::State& state) {
   SynthesizeMovingSources(state, static_cast<double>(state.range(0)),
                           static_cast<int>(state.range(1)), 5);
   state.SetLabel(std::to_string(state.range(0)) + " s audio, " + std::to_string(state.range(1)) +
-                 " thread(s); items/s = real-time factor");
+                 " thread(s); items/s = seconds of audio per second (x real time)");
 }
 BENCHMARK(BM_SynthesizeMovingSources)
     ->Args({10, 1})

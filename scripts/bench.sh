@@ -17,6 +17,10 @@ out=bench/results
 mkdir -p "$out"
 benches=(doa_bench vo_bench fusion_bench sim_bench render_bench)
 mode=${1:-}
+if [[ $# -gt 1 || ! $mode =~ ^(|--smoke|--scaling)$ ]]; then
+  echo "bench.sh: unknown arguments '$*' (expected nothing, --smoke or --scaling)" >&2
+  exit 2
+fi
 
 if [[ $mode == --smoke ]]; then
   for b in "${benches[@]}"; do
@@ -45,12 +49,17 @@ run_programs() {
 # merge OUT_JSON SUFFIX E2E_JSON: the programs' medians with machine facts (and the `doaslam bench`
 # JSON unless E2E_JSON is empty) into OUT_JSON and a Markdown table beside it
 merge() {
-  python3 - "$out" "$@" "${programs[@]}" <<'PY'
+  python3 - "$out" "$build/CMakeCache.txt" "$@" "${programs[@]}" <<'PY'
 import json, os, platform, subprocess, sys, datetime
-out, target, suffix, e2e, names = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5:]
+out, cache, target, suffix, e2e, names = (sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4],
+                                          sys.argv[5], sys.argv[6:])
 cpu = next((l.split(':', 1)[1].strip() for l in open('/proc/cpuinfo') if l.startswith('model name')), '?')
-compiler = subprocess.run(['c++', '--version'], capture_output=True, text=True).stdout.splitlines()[0]
-machine = {'cpu': cpu, 'cores': os.cpu_count(), 'compiler': compiler, 'build': 'Release',
+# the build measured: its compiler and build type from its CMake cache
+entries = dict(l.rstrip('\n').split('=', 1) for l in open(cache) if '=' in l and not l.startswith(('#', '//')))
+cxx = entries.get('CMAKE_CXX_COMPILER:FILEPATH', entries.get('CMAKE_CXX_COMPILER:STRING', 'c++'))
+compiler = subprocess.run([cxx, '--version'], capture_output=True, text=True).stdout.splitlines()[0]
+machine = {'cpu': cpu, 'cores': os.cpu_count(), 'compiler': compiler,
+           'build': entries.get('CMAKE_BUILD_TYPE:STRING', '?'),
            'date': datetime.datetime.now().isoformat(timespec='seconds'), 'kernel': platform.release(),
            'load_average_1min': os.getloadavg()[0]}
 rows, merged = [], {'machine': machine, 'benchmarks': []}
@@ -90,7 +99,10 @@ if [[ $mode == --scaling ]]; then
   programs=(doa_bench vo_bench sim_bench)  # fusion_bench and render_bench have no sweep
   run_programs Scaling .scaling
   merge "$out/scaling.json" .scaling ""
-  python3 scripts/plot_scaling.py "$out/scaling.json" docs/images | tee -a "$out/scaling.md"
+  # the exponent table goes under the merged table; the file is complete only after the rename
+  cp "$out/scaling.md" "$out/scaling.md.tmp"
+  python3 scripts/plot_scaling.py "$out/scaling.json" docs/images | tee -a "$out/scaling.md.tmp"
+  mv "$out/scaling.md.tmp" "$out/scaling.md"
   exit 0
 fi
 

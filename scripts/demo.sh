@@ -6,8 +6,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 
-doaslam=build/apps/doaslam
-out=${DOASLAM_DEMO_DIR:-build/demo}
+build=${DOASLAM_BUILD_DIR:-build}
+doaslam=$build/apps/doaslam
+out=${DOASLAM_DEMO_DIR:-$build/demo}
 methods=${DOASLAM_DEMO_METHODS:-vo,vo+doa,doaslam,doaslam+depth,vo+oracle,vo+doa:srp-phat}
 mkdir -p "$out"
 

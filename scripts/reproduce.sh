@@ -30,8 +30,9 @@ done
 
 scripts/setup.sh
 
-doaslam=build/apps/doaslam
-out=${DOASLAM_REPRODUCE_DIR:-build/reproduce}
+build=${DOASLAM_BUILD_DIR:-build}
+doaslam=$build/apps/doaslam
+out=${DOASLAM_REPRODUCE_DIR:-$build/reproduce}
 suite=(sp1 sp2 sp3 sp4 sp5 mo1 mo2 mo3 mo4 static silent crowded)
 methods=${DOASLAM_METHODS:-vo,vo+doa,doaslam,doaslam+depth,vo+oracle,vo+doa:srp-phat,vo+doa:music}
 mkdir -p "$out/suite"
@@ -41,7 +42,7 @@ simulate() {
   local name=$1 folder=$2
   shift 2
   if [[ -d $out/suite/$folder ]]; then
-    echo "== $folder: already generated"
+    echo "== $folder: already generated (delete $out/suite/$folder to simulate it again)"
   else
     echo "== simulating $folder"
     "$doaslam" simulate "$name" "$@" -o "$out/suite/$folder"
@@ -67,4 +68,7 @@ if [[ -d $tum ]]; then
   echo "== VO on the real TUM fr1/xyz slice"
   "$doaslam" run "$tum" --method vo -o "$out/tum_fr1_xyz_120.traj.txt"
   "$doaslam" eval ate "$tum/groundtruth.txt" "$out/tum_fr1_xyz_120.traj.txt"
+else
+  echo
+  echo "== the TUM fr1/xyz slice is not at $tum: its VO row is left out"
 fi

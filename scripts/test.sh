@@ -4,8 +4,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 
+build=${DOASLAM_BUILD_DIR:-build}
 jobs=$(nproc)
-ctest --test-dir build --output-on-failure -j "$jobs" "$@"
+ctest --test-dir "$build" --output-on-failure -j "$jobs" "$@"
 
 # every benchmark once, so none of them rots
 scripts/bench.sh --smoke
@@ -13,12 +14,14 @@ scripts/bench.sh --smoke
 # the file-format parsers face untrusted input: run their tests (fuzz included) under sanitizers,
 # in a Debug build: assertions (ours and Eigen's) stay on, and at -O0 the sanitized build takes
 # about half the compile time of -O2 (3.8 against 7.2 min on 2 cores, 2026-12-14)
-asan_dir=build-asan
-if [[ ! -f $asan_dir/CMakeCache.txt ]]; then
-  cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=Debug -DDOASLAM_SANITIZE=address,undefined \
-    >/dev/null 2>&1 || { cmake -S . -B "$asan_dir" -DDOASLAM_SANITIZE=address,undefined; exit 1; }
-fi
+asan_dir=$build-asan
+mkdir -p "$asan_dir"
+cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=Debug -DDOASLAM_SANITIZE=address,undefined \
+  -DDOASLAM_WERROR="${DOASLAM_WERROR:-OFF}" >"$asan_dir/build.log" 2>&1 ||
+  { cat "$asan_dir/build.log"; exit 1; }
+echo "test: building the dataset tests with ASan+UBSan in $asan_dir (log $asan_dir/build.log)"
 cmake --build "$asan_dir" -j "$jobs" --target dataset_tests >"$asan_dir/build.log" 2>&1 ||
-  { grep -E "error" -A4 "$asan_dir/build.log" | head -40; exit 1; }
+  { { grep -E "error" -A4 "$asan_dir/build.log" || tail -40 "$asan_dir/build.log"; } | head -40
+    exit 1; }
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$asan_dir" --output-on-failure -j "$jobs" -R '^dataset/'
