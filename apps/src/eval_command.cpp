@@ -208,7 +208,7 @@ void RunDoa(const EvalArgs& args) {
 nlohmann::json ToJson(const eval::MaskScores& m) {
   return {{"precision", OrNull(m.HasPrecision(), m.Precision())},
           {"recall", OrNull(m.HasRecall(), m.Recall())},
-          {"iou", OrNull(m.union_px > 0, m.Iou())},
+          {"iou", OrNull(m.HasIou(), m.Iou())},
           {"predicted_px", m.predicted_px}, {"truth_px", m.truth_px},
           {"intersection_px", m.intersection_px}, {"union_px", m.union_px}};
 }
@@ -216,7 +216,7 @@ nlohmann::json ToJson(const eval::MaskScores& m) {
 void PrintLines(const std::string& prefix, const eval::MaskScores& m) {
   std::printf("%s.precision %s\n", prefix.c_str(), Or(m.HasPrecision(), m.Precision(), "%.4f").c_str());
   std::printf("%s.recall %s\n", prefix.c_str(), Or(m.HasRecall(), m.Recall(), "%.4f").c_str());
-  std::printf("%s.iou %s\n", prefix.c_str(), Or(m.union_px > 0, m.Iou(), "%.4f").c_str());
+  std::printf("%s.iou %s\n", prefix.c_str(), Or(m.HasIou(), m.Iou(), "%.4f").c_str());
 }
 
 void RunMask(const EvalArgs& args) {

@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "doaslam/dataset/association.hpp"
 #include "doaslam/error.hpp"
 #include "doaslam/eval/assignment.hpp"
+#include "doaslam/eval/error_statistics.hpp"
 
 namespace doaslam::eval {
 
@@ -76,10 +78,18 @@ DoaMetrics ComputeDoaMetrics(const std::vector<dataset::DoaLabel>& groundtruth,
   const auto pairs = dataset::AssociateTimestamps(t_gt, t_est, {.max_difference_s = options.max_frame_diff_s});
   const double first_t = std::min(t_gt.front(), t_est.empty() ? t_gt.front() : t_est.front());
   const double last_t = std::max(t_gt.back(), t_est.empty() ? t_gt.back() : t_est.back());
-  // frames are 8 ms apart at 125 Hz; one interval of slack either side counts as overlapping
-  const double frame_dt_s = gt_frames.size() > 1 ? (t_gt.back() - t_gt.front()) /
-                                                       static_cast<double>(gt_frames.size() - 1)
-                                                 : 0.008;
+  // frames are 8 ms apart at 125 Hz: the smaller of the median steps between ground-truth frames
+  // and between estimate frames; frames without an active source or without a peak leave gaps
+  // in one list or the other, which would stretch a step taken from it alone. One interval of
+  // slack either side counts as overlapping.
+  double frame_dt_s = std::numeric_limits<double>::infinity();
+  for (const std::vector<double>* t : {&t_gt, &t_est}) {
+    if (t->size() < 2) continue;
+    std::vector<double> steps;
+    for (std::size_t i = 1; i < t->size(); ++i) steps.push_back((*t)[i] - (*t)[i - 1]);
+    frame_dt_s = std::min(frame_dt_s, ComputeStatistics(std::move(steps)).median);
+  }
+  if (!std::isfinite(frame_dt_s)) frame_dt_s = 0.008;
   if (!t_est.empty() &&
       (t_est.back() < t_gt.front() - frame_dt_s || t_est.front() > t_gt.back() + frame_dt_s)) {
     throw InputError("DOA estimates and ground truth do not overlap in time (estimates " +

@@ -183,7 +183,7 @@ std::string LeaderboardCsv(const std::vector<MethodResult>& results) {
     const bool has_p = r.zones && r.zones->HasPrecision(), has_r = r.zones && r.zones->HasRecall();
     csv += (has_p ? Num(r.zones->Precision()) : std::string()) + ",";
     csv += (has_r ? Num(r.zones->Recall()) : std::string()) + ",";
-    csv += Opt(r.zones, [](const MaskScores& m) { return m.Iou(); }) + ",";
+    csv += (r.zones && r.zones->HasIou() ? Num(r.zones->Iou()) : std::string()) + ",";
     csv += Opt(r.moving_inlier_share, [](double v) { return v; }) + "\n";
   }
   return csv;
@@ -276,7 +276,7 @@ std::string LeaderboardMarkdown(const std::vector<MethodResult>& results,
                    (r.zones && r.zones->HasRecall() ? Num(100.0 * r.zones->Recall(), "%.1f") : "–") +
                    " | " +
                    (r.zones && r.zones->HasPrecision() ? Num(100.0 * r.zones->Precision(), "%.1f") : "–") +
-                   " | " + (r.zones ? Num(100.0 * r.zones->Iou(), "%.1f") : "–") + " | " +
+                   " | " + (r.zones && r.zones->HasIou() ? Num(100.0 * r.zones->Iou(), "%.1f") : "–") + " | " +
                    (r.moving_inlier_share ? Num(100.0 * *r.moving_inlier_share, "%.2f") : "–") + " |\n";
     }
   }

@@ -94,6 +94,20 @@ TEST(DoaMetrics, MissFalseAlarmAndWrapAround) {
   EXPECT_NEAR(m.ospa1_deg, (2.0 + 30.0 + 30.0) / 3.0, 1e-9);
 }
 
+// The frame interval is a step between frames, not the span over the number of frames: a
+// source active only at 0 and 10 s, heard by a localiser reporting one false peak in each of the
+// 1251 frames of 8 ms, covers 10.008 s (125 false alarms a second), not 20 s.
+TEST(DoaMetrics, GapsInTheGroundTruthDoNotStretchTheFrameInterval) {
+  const std::vector<DoaLabel> gt{Truth(0.0, 1, 0.0), Truth(10.0, 1, 0.0)};
+  std::vector<DoaEstimate> est;
+  for (int k = 0; k <= 1250; ++k) est.push_back({k * 0.008, 90.0, 0.5});
+  const DoaMetrics m = ComputeDoaMetrics(gt, est);
+  EXPECT_EQ(m.estimates, 1251u);
+  EXPECT_EQ(m.matched, 0u);
+  EXPECT_NEAR(m.duration_s, 10.008, 1e-9);
+  EXPECT_NEAR(m.false_alarms_per_s, 1251.0 / 10.008, 1e-6);
+}
+
 TEST(DoaMetrics, TwoEstimatesCompetingForOneSource) {
   // both estimates are within the gate of source 1; only the nearer one matches it, and the
   // other, although close to source 1, is a false alarm because source 2 is 50 deg away

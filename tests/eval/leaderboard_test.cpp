@@ -106,5 +106,17 @@ TEST(Leaderboard, CsvHasOneRowPerResultAndEmptyCellsForAbsentValues) {
   EXPECT_EQ(csv.find("nan"), std::string::npos);
 }
 
+// Zones scored over images where nothing was masked and no sounding robot was in view have no
+// precision, recall or IoU: the cells are empty (CSV) and "–" (Markdown), never 0.
+TEST(Leaderboard, ZoneScoresWithNothingToScoreAreAbsentNotZero) {
+  MethodResult r{.sequence = "static", .method = "doaslam", .ate_m = Rmse(0.002), .frames = 90};
+  r.zones = MaskScores{};
+  r.moving_inlier_share = 0.0;
+  const std::string csv = LeaderboardCsv({r});
+  EXPECT_NE(csv.find(",,,,0\n"), std::string::npos) << csv;  // precision, recall, IoU; share 0
+  const std::string md = LeaderboardMarkdown({r}, {"doaslam"});
+  EXPECT_NE(md.find("| static | doaslam | – | – | – | 0.00 |"), std::string::npos) << md;
+}
+
 }  // namespace
 }  // namespace doaslam::eval

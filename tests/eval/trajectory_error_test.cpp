@@ -162,6 +162,18 @@ TEST(Rpe, ConstantRotationDriftGivesKnownError) {
   EXPECT_NEAR(frames.rotation_deg.rmse, r.rotation_deg.rmse, 1e-12);
 }
 
+// evaluate_rpe.py drops a pair whose ground truth is more than 2 x numpy's median ground-truth
+// interval away. Intervals 0.01, 0.01, 0.10, 0.36: the median is their middle two's mean, 0.055,
+// so the limit is 0.11 s, and the estimate at 0.29 s (0.17 s from the nearest ground truth) ends
+// both pairs it is in; with the upper middle value (0.10) as the median it would be kept.
+TEST(Rpe, GroundTruthGapLimitUsesTheMedianOfAnEvenCount) {
+  Trajectory gt, est;
+  for (double t : {0.0, 0.01, 0.02, 0.12, 0.48}) gt.push_back({.t_s = t});
+  for (double t : {0.0, 0.01, 0.02, 0.29, 0.48, 0.481}) est.push_back({.t_s = t});
+  const RpeResult r = ComputeRpe(gt, est, {.delta = 1, .delta_unit = DeltaUnit::kFrames});
+  EXPECT_EQ(r.translation_m.count, 2u);  // (0, 0.01) and (0.01, 0.02)
+}
+
 TEST(Rpe, PureTranslationDrift) {
   Trajectory gt, est;
   for (int i = 0; i < 101; ++i) {

@@ -22,6 +22,7 @@ struct MaskScores {
 
   bool HasPrecision() const { return predicted_px > 0; }
   bool HasRecall() const { return truth_px > 0; }
+  bool HasIou() const { return union_px > 0; }
   double Precision() const { return static_cast<double>(intersection_px) / static_cast<double>(predicted_px); }
   double Recall() const { return static_cast<double>(intersection_px) / static_cast<double>(truth_px); }
   double Iou() const { return union_px ? static_cast<double>(intersection_px) / static_cast<double>(union_px) : 0.0; }
