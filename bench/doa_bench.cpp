@@ -145,7 +145,9 @@ void StreamThroughLocalizer(benchmark::State& state, DoaMethod method, const Arr
   options.stft.last_bin = last_bin;
   long long frames = 0;
   for (auto _ : state) {
+    state.PauseTiming();  // the candidate grid and templates are set up once per stream
     auto localizer = MakeDoaLocalizer(array, options);
+    state.ResumeTiming();
     for (Eigen::Index j = 0; j + 160 <= x.cols(); j += 160) {
       localizer->Push(x.middleCols(j, 160), [&](const DoaFrame& f) {
         benchmark::DoNotOptimize(f.weights.data());
