@@ -125,8 +125,15 @@ std::string Or(bool defined, double value, const char* format) {
   return buffer;
 }
 
+std::string Or(const std::optional<double>& value, const char* format) {
+  return Or(value.has_value(), value.value_or(0.0), format);
+}
+
 // `value` in JSON, or null when it is undefined
 nlohmann::json OrNull(bool defined, double value) { return defined ? nlohmann::json(value) : nlohmann::json(nullptr); }
+nlohmann::json OrNull(const std::optional<double>& value) {
+  return OrNull(value.has_value(), value.value_or(0.0));
+}
 
 nlohmann::json ToJson(const eval::DoaMetrics& m) {
   nlohmann::json j{{"gate_deg", m.gate_deg}, {"frames", m.frames}, {"truths", m.truths},
@@ -206,17 +213,17 @@ void RunDoa(const EvalArgs& args) {
 }
 
 nlohmann::json ToJson(const eval::MaskScores& m) {
-  return {{"precision", OrNull(m.HasPrecision(), m.Precision())},
-          {"recall", OrNull(m.HasRecall(), m.Recall())},
-          {"iou", OrNull(m.HasIou(), m.Iou())},
+  return {{"precision", OrNull(m.Precision())},
+          {"recall", OrNull(m.Recall())},
+          {"iou", OrNull(m.Iou())},
           {"predicted_px", m.predicted_px}, {"truth_px", m.truth_px},
           {"intersection_px", m.intersection_px}, {"union_px", m.union_px}};
 }
 
 void PrintLines(const std::string& prefix, const eval::MaskScores& m) {
-  std::printf("%s.precision %s\n", prefix.c_str(), Or(m.HasPrecision(), m.Precision(), "%.4f").c_str());
-  std::printf("%s.recall %s\n", prefix.c_str(), Or(m.HasRecall(), m.Recall(), "%.4f").c_str());
-  std::printf("%s.iou %s\n", prefix.c_str(), Or(m.HasIou(), m.Iou(), "%.4f").c_str());
+  std::printf("%s.precision %s\n", prefix.c_str(), Or(m.Precision(), "%.4f").c_str());
+  std::printf("%s.recall %s\n", prefix.c_str(), Or(m.Recall(), "%.4f").c_str());
+  std::printf("%s.iou %s\n", prefix.c_str(), Or(m.Iou(), "%.4f").c_str());
 }
 
 void RunMask(const EvalArgs& args) {

@@ -180,10 +180,10 @@ std::string LeaderboardCsv(const std::vector<MethodResult>& results) {
     csv += (has_mae ? Num(r.doa->mae_deg) : std::string()) + ",";
     csv += Opt(r.doa, [](const DoaMetrics& m) { return m.miss_rate; }) + ",";
     csv += Opt(r.doa, [](const DoaMetrics& m) { return m.false_alarm_rate; }) + ",";
-    const bool has_p = r.zones && r.zones->HasPrecision(), has_r = r.zones && r.zones->HasRecall();
-    csv += (has_p ? Num(r.zones->Precision()) : std::string()) + ",";
-    csv += (has_r ? Num(r.zones->Recall()) : std::string()) + ",";
-    csv += (r.zones && r.zones->HasIou() ? Num(r.zones->Iou()) : std::string()) + ",";
+    const MaskScores zones = r.zones.value_or(MaskScores{});  // all ratios absent without zones
+    csv += Opt(zones.Precision(), [](double v) { return v; }) + ",";
+    csv += Opt(zones.Recall(), [](double v) { return v; }) + ",";
+    csv += Opt(zones.Iou(), [](double v) { return v; }) + ",";
     csv += Opt(r.moving_inlier_share, [](double v) { return v; }) + "\n";
   }
   return csv;
@@ -272,12 +272,13 @@ std::string LeaderboardMarkdown(const std::vector<MethodResult>& results,
   for (const auto& m : methods) {
     for (const auto& r : results) {
       if (r.method != m || (!r.zones && !r.moving_inlier_share)) continue;
-      zone_rows += "| " + r.sequence + " | " + m + " | " +
-                   (r.zones && r.zones->HasRecall() ? Num(100.0 * r.zones->Recall(), "%.1f") : "–") +
-                   " | " +
-                   (r.zones && r.zones->HasPrecision() ? Num(100.0 * r.zones->Precision(), "%.1f") : "–") +
-                   " | " + (r.zones && r.zones->HasIou() ? Num(100.0 * r.zones->Iou(), "%.1f") : "–") + " | " +
-                   (r.moving_inlier_share ? Num(100.0 * *r.moving_inlier_share, "%.2f") : "–") + " |\n";
+      const MaskScores zones = r.zones.value_or(MaskScores{});
+      const auto percent = [](const std::optional<double>& v, const char* format) {
+        return v ? Num(100.0 * *v, format) : std::string("–");
+      };
+      zone_rows += "| " + r.sequence + " | " + m + " | " + percent(zones.Recall(), "%.1f") + " | " +
+                   percent(zones.Precision(), "%.1f") + " | " + percent(zones.Iou(), "%.1f") +
+                   " | " + percent(r.moving_inlier_share, "%.2f") + " |\n";
     }
   }
   if (!zone_rows.empty()) {

@@ -26,11 +26,11 @@ TEST(MaskScores, CountsAgainstChosenObjects) {
   EXPECT_EQ(s.truth_px, 50u);
   EXPECT_EQ(s.intersection_px, 30u);
   EXPECT_EQ(s.union_px, 100u);
-  EXPECT_DOUBLE_EQ(s.Precision(), 30.0 / 80.0);
-  EXPECT_DOUBLE_EQ(s.Recall(), 0.6);
-  EXPECT_DOUBLE_EQ(s.Iou(), 0.3);
+  EXPECT_DOUBLE_EQ(s.Precision().value(), 30.0 / 80.0);
+  EXPECT_DOUBLE_EQ(s.Recall().value(), 0.6);
+  EXPECT_DOUBLE_EQ(s.Iou().value(), 0.3);
   s.Add(zone, ids, {1});  // sums over frames
-  EXPECT_DOUBLE_EQ(s.Iou(), 0.3);
+  EXPECT_DOUBLE_EQ(s.Iou().value(), 0.3);
   EXPECT_EQ(s.truth_px, 100u);
 
   // two sounding robots; the background (0) and ids no instance mask can hold are never truth;
@@ -45,8 +45,9 @@ TEST(MaskScores, CountsAgainstChosenObjects) {
 
   MaskScores empty;
   empty.Add(cv::Mat(10, 20, CV_8UC1, cv::Scalar(0)), ids, {7});
-  EXPECT_FALSE(empty.HasPrecision());
-  EXPECT_FALSE(empty.HasRecall());
+  EXPECT_FALSE(empty.Precision().has_value());  // nothing predicted
+  EXPECT_FALSE(empty.Recall().has_value());     // no target pixel
+  EXPECT_FALSE(empty.Iou().has_value());        // neither
   ExpectErrorContaining<InputError>([&] { empty.Add(cv::Mat(5, 5, CV_8UC1), ids, {1}); },
                                     {"predicted mask is 5x5 but the instance mask is 20x10"});
 }

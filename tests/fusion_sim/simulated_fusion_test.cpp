@@ -87,8 +87,9 @@ class SimulatedFusionTest : public ::testing::TestWithParam<std::string> {};
 TEST_P(SimulatedFusionTest, ZonesCoverSoundingRobotsAndCutTheirInliersToAQuarter) {
   const Runs runs = RunScenario(GetParam());
   ASSERT_TRUE(runs.doaslam.zones.has_value());
-  ASSERT_TRUE(runs.doaslam.zones->HasRecall()) << "no sounding robot in view";
-  EXPECT_GE(runs.doaslam.zones->Recall(), 0.80) << "precision " << runs.doaslam.zones->Precision();
+  ASSERT_TRUE(runs.doaslam.zones->Recall()) << "no sounding robot in view";
+  EXPECT_GE(*runs.doaslam.zones->Recall(), 0.80)
+      << "precision " << runs.doaslam.zones->Precision().value_or(0.0);
 
   ASSERT_GT(runs.vo.inliers_counted, 0u);
   ASSERT_GT(runs.doaslam.inliers_counted, 0u);
@@ -256,9 +257,9 @@ TEST(SimulatedFusion, ZonesAreSizedForTheSequencesRobots) {
   EXPECT_EQ(agv.source_radius->origin, "objects.yaml: agv");
   EXPECT_EQ(small.source_radius->radius_m, 0.2);
   EXPECT_EQ(small.source_radius->origin, "--source-radius");
-  ASSERT_TRUE(agv.zones && small.zones && agv.zones->HasRecall());
+  ASSERT_TRUE(agv.zones && small.zones && agv.zones->Recall() && small.zones->Recall());
   EXPECT_GT(agv.zones->predicted_px, small.zones->predicted_px);
-  EXPECT_GT(agv.zones->Recall(), small.zones->Recall());
+  EXPECT_GT(*agv.zones->Recall(), *small.zones->Recall());
   // the per-frame statistics carry the same counts, frame by frame
   std::istringstream csv(apps::FrameStatsCsv(agv));
   std::string line;

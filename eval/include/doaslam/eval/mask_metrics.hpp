@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -13,19 +14,17 @@
 namespace doaslam::eval {
 
 /// Pixel counts of a predicted mask against the ground-truth pixels of chosen objects, summed over
-/// frames. Ratios are defined only when their denominator is non-zero (see the Has* checks).
+/// frames. Ratios are defined only when their denominator is non-zero.
 struct MaskScores {
   std::size_t predicted_px = 0;     // pixels the prediction marks
   std::size_t truth_px = 0;         // pixels of the target objects
   std::size_t intersection_px = 0;  // both
   std::size_t union_px = 0;         // either
 
-  bool HasPrecision() const { return predicted_px > 0; }
-  bool HasRecall() const { return truth_px > 0; }
-  bool HasIou() const { return union_px > 0; }
-  double Precision() const { return static_cast<double>(intersection_px) / static_cast<double>(predicted_px); }
-  double Recall() const { return static_cast<double>(intersection_px) / static_cast<double>(truth_px); }
-  double Iou() const { return union_px ? static_cast<double>(intersection_px) / static_cast<double>(union_px) : 0.0; }
+  /// nullopt when nothing is predicted, without target pixels, or when both are empty.
+  std::optional<double> Precision() const { return Ratio(intersection_px, predicted_px); }
+  std::optional<double> Recall() const { return Ratio(intersection_px, truth_px); }
+  std::optional<double> Iou() const { return Ratio(intersection_px, union_px); }
 
   /// Adds one frame: `predicted` is CV_8U (non-zero = masked), `instance_ids` CV_16U (mask/*.png);
   /// pixels whose id is in `target_ids` are the truth. Throws InputError on size or type mismatch.
@@ -36,6 +35,12 @@ struct MaskScores {
     truth_px += other.truth_px;
     intersection_px += other.intersection_px;
     union_px += other.union_px;
+  }
+
+ private:
+  static std::optional<double> Ratio(std::size_t num, std::size_t den) {
+    if (den == 0) return std::nullopt;
+    return static_cast<double>(num) / static_cast<double>(den);
   }
 };
 
