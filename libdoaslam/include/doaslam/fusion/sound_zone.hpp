@@ -31,10 +31,10 @@ struct SoundZoneOptions {
   void Validate() const;
 };
 
-/// For each peak azimuth, extends over neighbouring candidates left and right while the weight
-/// stays above keep_fraction of the peak and keeps decreasing (a valley or the cap stops it), then
-/// widens to at least min_half_width_deg. `azimuth_rad` is the circular candidate grid (uniform
-/// spacing), `weights` its weight map.
+/// For each peak azimuth, extends over neighbouring candidates left and right while the weight is
+/// at least keep_fraction of the peak and not larger than the previous one (a rise after a valley,
+/// or the cap, stops it), then widens to at least min_half_width_deg. `azimuth_rad` is the
+/// circular candidate grid (uniform spacing), `weights` its weight map.
 std::vector<SoundZone> ZonesFromWeights(const Eigen::VectorXd& azimuth_rad,
                                         const Eigen::VectorXf& weights,
                                         const std::vector<double>& peak_azimuths_rad,
