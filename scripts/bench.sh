@@ -55,7 +55,8 @@ out, cache, target, suffix, e2e, names = (sys.argv[1], sys.argv[2], sys.argv[3],
                                           sys.argv[5], sys.argv[6:])
 cpu = next((l.split(':', 1)[1].strip() for l in open('/proc/cpuinfo') if l.startswith('model name')), '?')
 # the build measured: its compiler and build type from its CMake cache
-entries = dict(l.rstrip('\n').split('=', 1) for l in open(cache) if '=' in l and not l.startswith(('#', '//')))
+entries = dict(l.rstrip('\n').split('=', 1) for l in open(cache)
+               if '=' in l and not l.startswith(('#', '//')))
 cxx = entries.get('CMAKE_CXX_COMPILER:FILEPATH', entries.get('CMAKE_CXX_COMPILER:STRING', 'c++'))
 compiler = subprocess.run([cxx, '--version'], capture_output=True, text=True).stdout.splitlines()[0]
 machine = {'cpu': cpu, 'cores': os.cpu_count(), 'compiler': compiler,

@@ -116,7 +116,9 @@ Calibration ReadCalibration(const std::filesystem::path& file) {
     }
   }
   if (root.Has("array")) calibration.array = ReadArray(root.Child("array"));
-  if (root.Has("T_cam_array")) calibration.cam_from_array = detail::ReadRigidTransform(root.Child("T_cam_array"));
+  if (root.Has("T_cam_array")) {
+    calibration.cam_from_array = detail::ReadRigidTransform(root.Child("T_cam_array"));
+  }
   if (calibration.audio && calibration.array &&
       calibration.audio->channels != calibration.array->NumMics()) {
     throw InputError(root.Child("audio").Child("channels").Where() + "audio has " +

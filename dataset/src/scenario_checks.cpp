@@ -115,7 +115,8 @@ void ValidateScenario(const Scenario& s) {
   }
   // the recording is written as WAV (whole hertz); the synthesis needs 250 Hz or more
   const double fs_hz = s.audio.sample_rate_hz;
-  if (!(std::isfinite(fs_hz) && fs_hz >= 250.0 && fs_hz <= 384000.0 && fs_hz == std::round(fs_hz))) {
+  if (!(std::isfinite(fs_hz) && fs_hz >= 250.0 && fs_hz <= 384000.0 &&
+        fs_hz == std::round(fs_hz))) {
     throw InputError(what + "audio sample_rate_hz = " + Num(fs_hz) +
                      " must be a whole number of hertz in [250, 384000]");
   }

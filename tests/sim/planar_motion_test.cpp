@@ -77,7 +77,8 @@ TEST(PlanarMotion, RejectsBadWaypoints) {
                                     {"PlanarMotion", "waypoint times must strictly increase"});
   ExpectErrorContaining<InputError>(
       [] { PlanarMotion({{.t_s = 0}, {.t_s = 1, .yaw_deg = 90.0}}, 0.4); },
-      {"PlanarMotion: waypoint 1 has a yaw but waypoint 0 has none", "on every waypoint or on none"});
+      {"PlanarMotion: waypoint 1 has a yaw but waypoint 0 has none",
+       "on every waypoint or on none"});
   ExpectErrorContaining<InputError>(
       [] { PlanarMotion({{.t_s = 0, .yaw_deg = 0.0}, {.t_s = 1}, {.t_s = 2}}, 0.4); },
       {"PlanarMotion: waypoint 1 has no yaw but waypoint 0 has one"});

@@ -84,7 +84,8 @@ TEST(Stft, RejectsBadOptions) {
   nyquist.last_bin = 128;
   ExpectErrorContaining<ConfigError>(
       [&] { Stft(7, nyquist); },
-      {"StftOptions::last_bin = 128", "violated: last_bin >= first_bin && last_bin < frame_samples / 2"});
+      {"StftOptions::last_bin = 128",
+       "violated: last_bin >= first_bin && last_bin < frame_samples / 2"});
   StftOptions dc;
   dc.first_bin = 0;
   ExpectErrorContaining<ConfigError>([&] { Stft(7, dc); },
@@ -93,7 +94,8 @@ TEST(Stft, RejectsBadOptions) {
   hop.hop_samples = 300;
   ExpectErrorContaining<ConfigError>(
       [&] { Stft(7, hop); },
-      {"StftOptions::hop_samples = 300", "violated: hop_samples >= 1 && hop_samples <= frame_samples"});
+      {"StftOptions::hop_samples = 300",
+       "violated: hop_samples >= 1 && hop_samples <= frame_samples"});
   ExpectErrorContaining<InputError>([] { Stft(0, StftOptions{}); },
                                     {"Stft: 0 channels; at least 1 is needed"});
 }
