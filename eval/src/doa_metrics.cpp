@@ -84,10 +84,7 @@ DoaMetrics ComputeDoaMetrics(const std::vector<dataset::DoaLabel>& groundtruth,
   // slack either side counts as overlapping.
   double frame_dt_s = std::numeric_limits<double>::infinity();
   for (const std::vector<double>* t : {&t_gt, &t_est}) {
-    if (t->size() < 2) continue;
-    std::vector<double> steps;
-    for (std::size_t i = 1; i < t->size(); ++i) steps.push_back((*t)[i] - (*t)[i - 1]);
-    frame_dt_s = std::min(frame_dt_s, ComputeStatistics(std::move(steps)).median);
+    if (t->size() >= 2) frame_dt_s = std::min(frame_dt_s, MedianStep_s(*t));
   }
   if (!std::isfinite(frame_dt_s)) frame_dt_s = 0.008;
   if (!t_est.empty() &&

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 #include "doaslam/error.hpp"
 
@@ -30,6 +31,12 @@ ErrorStatistics ComputeStatistics(std::vector<double> errors) {
   s.min = errors.front();
   s.max = errors.back();
   return s;
+}
+
+double MedianStep_s(const std::vector<double>& t_s) {
+  std::vector<double> steps;
+  for (std::size_t i = 1; i < t_s.size(); ++i) steps.push_back(t_s[i] - t_s[i - 1]);
+  return ComputeStatistics(std::move(steps)).median;
 }
 
 }  // namespace doaslam::eval

@@ -105,10 +105,8 @@ RpeResult ComputeRpe(const Trajectory& groundtruth, const Trajectory& estimate,
   }
   const std::vector<double> t_gt = Stamps(groundtruth, 0.0);
   const std::vector<double> t_est = Stamps(estimate, options.offset_s);
-  std::vector<double> intervals;
-  for (std::size_t i = 1; i < t_gt.size(); ++i) intervals.push_back(t_gt[i] - t_gt[i - 1]);
   // evaluate_rpe.py: 2 x numpy's median interval (the mean of the middle two for an even count)
-  const double max_gt_gap_s = 2.0 * ComputeStatistics(std::move(intervals)).median;
+  const double max_gt_gap_s = 2.0 * MedianStep_s(t_gt);
 
   std::vector<double> frame_index(t_est.size());
   for (std::size_t i = 0; i < frame_index.size(); ++i) frame_index[i] = static_cast<double>(i);

@@ -8,11 +8,12 @@ namespace doaslam {
 
 namespace {
 
-// Free-field CGMM means (ALGORITHMS.md §3.1): 0.5 cos or 0.5 sin of each pair phase.
-Eigen::MatrixXf Templates(const Eigen::MatrixXd& phase_rad, bool imaginary) {
-  return phase_rad.unaryExpr([imaginary](double p) {
-    return static_cast<float>(0.5 * (imaginary ? std::sin(p) : std::cos(p)));
-  });
+// The mixture over the free-field CGMM means (ALGORITHMS.md §3.1): 0.5 cos and 0.5 sin of each
+// pair phase.
+Cgmm MakeCgmm(const Eigen::MatrixXd& phase_rad, const CgmmOptions& options, int slots_per_bin) {
+  return Cgmm(phase_rad.unaryExpr([](double p) { return static_cast<float>(0.5 * std::cos(p)); }),
+              phase_rad.unaryExpr([](double p) { return static_cast<float>(0.5 * std::sin(p)); }),
+              options, slots_per_bin);
 }
 
 }  // namespace
@@ -22,8 +23,7 @@ DprtfLocalizer::DprtfLocalizer(const ArrayGeometry& array, const StftOptions& st
                                const DprtfOptions& dprtf, const CgmmOptions& cgmm)
     : DoaLocalizer(array, stft, grid, peaks),
       estimator_(array.NumMics(), stft.NumBins(), dprtf),
-      cgmm_(Templates(PairPhases_rad(), false), Templates(PairPhases_rad(), true), cgmm,
-            estimator_.NumPairs()) {
+      cgmm_(MakeCgmm(PairPhases_rad(), cgmm, estimator_.NumPairs())) {
   const auto capacity = static_cast<std::size_t>(estimator_.NumBins() * estimator_.NumPairs());
   features_.value.reserve(capacity);
   features_.slot.reserve(capacity);

@@ -10,6 +10,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "../geometry/depth_check.hpp"
 #include "doaslam/error.hpp"
 
 namespace doaslam::vo {
@@ -82,10 +83,7 @@ FrameResult RgbdOdometry::Track(const cv::Mat& image, const cv::Mat& depth_m, do
                      std::to_string(size.width) + "x" + std::to_string(size.height) + ", got " +
                      std::to_string(image.cols) + "x" + std::to_string(image.rows));
   }
-  if (depth_m.size() != size || depth_m.type() != CV_32FC1) {
-    throw InputError("RgbdOdometry::Track: depth must be CV_32F metres of the camera size " +
-                     std::to_string(size.width) + "x" + std::to_string(size.height));
-  }
+  detail::RequireDepthOfCamera(depth_m, camera_, "RgbdOdometry::Track");
   cv::Mat gray = image;
   if (image.type() == CV_8UC3) cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
 

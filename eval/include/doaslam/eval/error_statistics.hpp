@@ -18,4 +18,7 @@ struct ErrorStatistics {
 /// Throws InputError for an empty list or a non-finite error.
 ErrorStatistics ComputeStatistics(std::vector<double> errors);
 
+/// Median (numpy's) of the steps t_s[i] - t_s[i-1] of a list of stamps with at least 2 entries.
+double MedianStep_s(const std::vector<double>& t_s);
+
 }  // namespace doaslam::eval
