@@ -195,11 +195,8 @@ eval::MethodResult Score(const Task& task, const CachedRun& run, const dataset::
     const double audio_s = run.info["audio_s"];
     r.doa_realtime_factor = audio_s > 0 ? run.info["doa_s"].get<double>() / audio_s : 0.0;
     if (seq.DoaGroundTruth() && !seq.DoaGroundTruth()->empty()) {
-      try {
-        r.doa = eval::ComputeDoaMetrics(*seq.DoaGroundTruth(), run.doa);
-      } catch (const InputError&) {
-        // no DOA frame in the ground truth's time span: no score, shown as n/a
-      }
+      // Sequence::Open made sure the ground truth overlaps the audio, whose DOA frames these are
+      r.doa = eval::ComputeDoaMetrics(*seq.DoaGroundTruth(), run.doa);
     }
   }
   if (run.info.contains("inliers_on_moving")) {

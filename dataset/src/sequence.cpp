@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "doaslam/dataset/image_io.hpp"
@@ -39,6 +40,27 @@ void RequireSize(const cv::Mat& image, const PinholeCamera& camera, const fs::pa
     throw InputError("'" + file.string() + "' is " + std::to_string(image.cols) + "x" +
                      std::to_string(image.rows) + " but the calibration (" + calibration_source +
                      ") says " + std::to_string(camera.width) + "x" + std::to_string(camera.height));
+  }
+}
+
+// DOA ground truth that shares no instant with the recording can score no DOA estimate: the
+// estimates are made from the audio (METRICS.md pairs their frames with the ground truth's).
+void RequireDoaGroundTruthOverlapsAudio(const fs::path& dir, const std::vector<DoaLabel>& labels,
+                                        const AudioStamp& stamp, const WavInfo& header) {
+  if (labels.empty()) return;
+  const double audio_first_s = stamp.t_first_sample_s;
+  const double audio_last_s =
+      audio_first_s + static_cast<double>(header.frames - 1) / header.sample_rate_hz;
+  if (labels.back().t_s < audio_first_s || labels.front().t_s > audio_last_s) {
+    const auto span = [](double first_s, double last_s) {
+      char text[96];
+      std::snprintf(text, sizeof(text), "%.4f–%.4f s", first_s, last_s);
+      return std::string(text);
+    };
+    throw InputError((dir / "doa_groundtruth.txt").string() + ": its frames (" +
+                     span(labels.front().t_s, labels.back().t_s) + ") do not overlap audio.wav (" +
+                     span(audio_first_s, audio_last_s) +
+                     ", from audio.txt); expected timestamps of the same clock");
   }
 }
 
@@ -145,6 +167,9 @@ Sequence Sequence::Open(const fs::path& dir, const SequenceOptions& options) {
       throw InputError("'" + wav.string() + "' is sampled at " +
                        std::to_string(header.sample_rate_hz) + " Hz but the calibration says " +
                        std::to_string(cal.audio->sample_rate_hz) + " Hz");
+    }
+    if (seq.doa_groundtruth_) {
+      RequireDoaGroundTruthOverlapsAudio(dir, *seq.doa_groundtruth_, *seq.audio_stamp_, header);
     }
   } else if (Exists(dir / "audio.txt")) {
     throw InputError("'" + (dir / "audio.txt").string() + "' exists but audio.wav does not");

@@ -59,6 +59,23 @@ TEST_F(DamagedSequence, AudioWithoutStamp) {
   ExpectErrorContaining<InputError>([&] { Sequence::Open(seq_); }, {"audio.wav", "needs audio.txt"});
 }
 
+// The synthetic audio spans 999.9875–1000.0874 s (1600 samples at 16 kHz); DOA ground truth of
+// another clock (an hour later) could score no estimate made from it.
+TEST_F(DamagedSequence, DoaGroundTruthOutsideTheAudio) {
+  auto labels = ReadDoaGroundTruth(seq_ / "doa_groundtruth.txt");
+  for (auto& label : labels) label.t_s += 3600.0;
+  WriteDoaGroundTruth(seq_ / "doa_groundtruth.txt", labels);
+  ExpectErrorContaining<InputError>(
+      [&] { Sequence::Open(seq_); },
+      {(seq_ / "doa_groundtruth.txt").string() +
+       ": its frames (4599.9875–4600.0755 s) do not overlap audio.wav (999.9875–1000.0874 s, "
+       "from audio.txt); expected timestamps of the same clock"});
+  // one frame inside the audio is an overlap
+  labels.front().t_s = 1000.08;
+  WriteDoaGroundTruth(seq_ / "doa_groundtruth.txt", labels);
+  EXPECT_NO_THROW(Sequence::Open(seq_));
+}
+
 TEST_F(DamagedSequence, ImageSizeDiffersFromCalibration) {
   Calibration c = ReadCalibration(seq_ / "calibration.yaml");
   c.camera.width = 640;
