@@ -59,7 +59,7 @@ struct Renderer::Impl {
   std::vector<int> mocap_of_body;       // SceneModel::bodies index -> mocap id
   std::vector<int> instance_of_body;    // MuJoCo body id -> instance id
   std::vector<unsigned char> rgb, seg;  // bottom-up readback buffers
-  std::vector<float> depth;
+  std::vector<float> depth, seg_depth;
 
   ~Impl() {
     if (gl) OSMesaMakeCurrent(gl.get(), gl_buffer.data(), GL_UNSIGNED_BYTE, 64, 64);
@@ -145,6 +145,7 @@ Renderer::Renderer(const SceneModel& s) : impl_(std::make_unique<Impl>()) {
   r.rgb.resize(static_cast<std::size_t>(W * H * 3));
   r.seg.resize(r.rgb.size());
   r.depth.resize(static_cast<std::size_t>(W * H));
+  r.seg_depth.resize(r.depth.size());
 }
 
 Renderer::~Renderer() = default;
@@ -220,28 +221,41 @@ void Renderer::Render(RenderedFrame* frame, bool with_mask) {
       Eigen::Vector3d(d->cam_xpos[3 * r.camera_id], d->cam_xpos[3 * r.camera_id + 1],
                       d->cam_xpos[3 * r.camera_id + 2]);
   if (!with_mask) return;
-  // segmentation pass: colour = segid + 1, segid indexes the scene's geoms
+  // instance-mask pass (ALGORITHMS.md §7.8): the instance bodies' geoms alone, in segmentation
+  // colours (segid + 1, segid indexing the scene's geoms); a pixel is theirs only where this depth
+  // is the colour pass's, so a static geom in front still hides them. Drawing the room again
+  // would cost most of the pass.
+  const int scene_geoms = r.scene.ngeom;
+  std::vector<std::uint16_t> instance_of_segid(static_cast<std::size_t>(scene_geoms) + 1, 0);
+  int kept = 0;
+  for (int g = 0; g < scene_geoms; ++g) {
+    const mjvGeom& geom = r.scene.geoms[g];
+    if (geom.objtype != mjOBJ_GEOM || geom.segid < 0 || geom.segid >= scene_geoms) continue;
+    const int instance = r.instance_of_body[static_cast<std::size_t>(m->geom_bodyid[geom.objid])];
+    if (instance == 0) continue;
+    instance_of_segid[static_cast<std::size_t>(geom.segid) + 1] =
+        static_cast<std::uint16_t>(instance);
+    r.scene.geoms[kept++] = geom;
+  }
+  r.scene.ngeom = kept;  // the next Render's mjv_updateScene rebuilds the list
+  frame->instance_ids.create(H, W, CV_16UC1);
+  if (kept == 0) {
+    frame->instance_ids.setTo(0);
+    return;
+  }
   r.scene.flags[mjRND_SEGMENT] = 1;
   r.scene.flags[mjRND_IDCOLOR] = 1;
   mjr_render(r.viewport, &r.scene, &r.context);
-  mjr_readPixels(r.seg.data(), nullptr, r.viewport, &r.context);
-  std::vector<std::uint16_t> instance_of_segid(static_cast<std::size_t>(r.scene.ngeom) + 1, 0);
-  for (int g = 0; g < r.scene.ngeom; ++g) {
-    const mjvGeom& geom = r.scene.geoms[g];
-    if (geom.objtype != mjOBJ_GEOM || geom.segid < 0 || geom.segid >= r.scene.ngeom) continue;
-    const int body = m->geom_bodyid[geom.objid];
-    instance_of_segid[static_cast<std::size_t>(geom.segid) + 1] =
-        static_cast<std::uint16_t>(r.instance_of_body[static_cast<std::size_t>(body)]);
-  }
-  frame->instance_ids.create(H, W, CV_16UC1);
+  mjr_readPixels(r.seg.data(), r.seg_depth.data(), r.viewport, &r.context);
   for (int row = 0; row < H; ++row) {
     const auto src = static_cast<std::size_t>((H - 1 - row) * W);
     auto* ids = frame->instance_ids.ptr<std::uint16_t>(row);
     for (int col = 0; col < W; ++col) {
-      const std::size_t i = 3 * (src + static_cast<std::size_t>(col));
-      const std::size_t code =
-          r.seg[i] + (std::size_t{r.seg[i + 1]} << 8) + (std::size_t{r.seg[i + 2]} << 16);
-      ids[col] = code < instance_of_segid.size() ? instance_of_segid[code] : 0;
+      const std::size_t i = src + static_cast<std::size_t>(col);
+      const std::size_t code = r.seg[3 * i] + (std::size_t{r.seg[3 * i + 1]} << 8) +
+                               (std::size_t{r.seg[3 * i + 2]} << 16);
+      const bool in_front = r.seg_depth[i] <= r.depth[i];
+      ids[col] = in_front && code < instance_of_segid.size() ? instance_of_segid[code] : 0;
     }
   }
 }

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <numbers>
 
 #include <opencv2/imgproc.hpp>
@@ -173,6 +174,54 @@ TEST(Renderer, MaskMatchesProjectedBox) {
   }
   EXPECT_EQ(agree, total) << disagree_inside << " interior pixels disagree";
   EXPECT_GT(cv::countNonZero(frame.instance_ids), 500);
+}
+
+// A static wall in front of the left half of the image, body 7 behind it, body 8 behind body 7:
+// every pixel's id is the object whose depth it shows (only front faces face the camera: 7's at
+// 2.4 m, 8's at 2.9 m, the wall's at 1.49 m), so the wall hides part of 7, and 7 part of 8.
+TEST(Renderer, MaskIsWhatTheDepthShows) {
+  SceneModel scene = TinyScene(R"(<geom type="box" pos="-0.5 0 1.5" size="0.5 1 0.01"/>)",
+                               R"(<geom type="box" size="0.3 0.2 0.1"/>)");
+  const std::string second = R"(<body name="other" mocap="true"><geom type="box" size="0.4 0.3 0.1"/>
+    </body>
+  </worldbody>)";
+  scene.mjcf.replace(scene.mjcf.find("</worldbody>"), std::string("</worldbody>").size(), second);
+  scene.bodies.push_back({"other", 8});
+  Renderer renderer(scene);
+  renderer.SetCameraPose(Eigen::Isometry3d::Identity());
+  renderer.SetBodyPose(0, Pose({0.0, -0.1, 2.5}));
+  renderer.SetBodyPose(1, Pose({0.25, 0.1, 3.0}));
+  RenderedFrame frame;
+  renderer.Render(&frame);
+  const PinholeCamera& K = renderer.Intrinsics();
+  std::map<int, int> count;
+  int wall_over_7 = 0, seven_over_8 = 0;
+  for (int v = 0; v < 120; ++v) {
+    for (int u = 0; u < 160; ++u) {
+      const double z = frame.depth_m.at<float>(v, u);
+      const int id = frame.instance_ids.at<std::uint16_t>(v, u);
+      const int expected = std::abs(z - 2.4) < 0.01 ? 7 : std::abs(z - 2.9) < 0.01 ? 8 : 0;
+      ASSERT_EQ(id, expected) << "pixel " << u << "," << v << " at depth " << z;
+      ++count[id];
+      // the ray through the pixel meets 7's front face inside it, or 8's, behind what it shows
+      const Eigen::Vector3d ray = K.Unproject({u, v}, 1.0);
+      const Eigen::Vector3d on_7 = ray * 2.4, on_8 = ray * 2.9;
+      const bool behind_7 = std::abs(on_7.x()) < 0.3 && std::abs(on_7.y() + 0.1) < 0.2;
+      const bool behind_8 = std::abs(on_8.x() - 0.25) < 0.4 && std::abs(on_8.y() - 0.1) < 0.3;
+      if (behind_7 && std::abs(z - 1.49) < 0.01) ++wall_over_7;
+      if (behind_8 && id == 7) ++seven_over_8;
+    }
+  }
+  // areas in the image, from the faces' extents in x/z and y/z times fx·fy: the wall hides x/z < 0,
+  // so 7 shows its right half and hides its left; 8 shows what lies right of the wall, outside 7
+  const double px2 = K.fx * K.fy;
+  const double seven = (0.3 / 2.4) * (0.4 / 2.4) * px2;
+  const double seven_on_eight = (0.3 / 2.4) * (0.1 / 2.4 - (-0.2 / 2.9)) * px2;
+  const double eight = (0.65 / 2.9) * (0.6 / 2.9) * px2 - seven_on_eight;
+  EXPECT_NEAR(count[7], seven, 0.1 * seven);
+  EXPECT_NEAR(count[8], eight, 0.1 * eight);
+  EXPECT_NEAR(wall_over_7, seven, 0.1 * seven) << "the wall hides the left half of 7";
+  EXPECT_NEAR(seven_over_8, seven_on_eight, 0.1 * seven_on_eight) << "7 hides part of 8";
 }
 
 TEST(Renderer, BadSceneIsAnInputError) {
