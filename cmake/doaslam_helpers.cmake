@@ -11,6 +11,10 @@ if(DOASLAM_NATIVE)
   add_compile_options(-march=native)
 endif()
 
+# Headers most translation units include, directly or through doaslam's own headers (Eigen and
+# OpenCV's core take 3 s each to parse); compiled once per target (target_precompile_headers).
+set(DOASLAM_PRECOMPILED_HEADERS <Eigen/Core> <Eigen/Geometry> <opencv2/core.hpp>)
+
 # Language standard, warnings and debug-only NaN initialisation of Eigen matrices.
 function(doaslam_target_defaults tgt)
   target_compile_features(${tgt} PUBLIC cxx_std_20)
@@ -18,9 +22,10 @@ function(doaslam_target_defaults tgt)
   # designated initialisers that leave fields at their defaults are the intended idiom
   target_compile_options(${tgt} PRIVATE -Wall -Wextra -Wconversion -pedantic -Wno-missing-field-initializers)
   # GCC 12 reports -Wrestrict false positives on std::string concatenation at -O2/-O3 (GCC bug
-  # 105651, fixed in GCC 13)
+  # 105651, fixed in GCC 13), and -Wstringop-overflow and -Warray-bounds ones from the same
+  # inlined memcpy once the standard headers come from a precompiled header
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    target_compile_options(${tgt} PRIVATE -Wno-restrict)
+    target_compile_options(${tgt} PRIVATE -Wno-restrict -Wno-stringop-overflow -Wno-array-bounds)
     # ... and -Wmaybe-uninitialized inside its own AVX-512 intrinsics headers (_mm512_undefined_*,
     # GCC bug 105593, fixed in GCC 12.3), which Eigen's AVX-512 code paths inline
     if(DOASLAM_NATIVE)
@@ -44,6 +49,7 @@ function(doaslam_add_library)
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(doaslam_${ARG_NAME} PUBLIC ${ARG_PUBLIC_LINK} PRIVATE ${ARG_PRIVATE_LINK})
   doaslam_target_defaults(doaslam_${ARG_NAME})
+  target_precompile_headers(doaslam_${ARG_NAME} PRIVATE ${DOASLAM_PRECOMPILED_HEADERS})
 endfunction()
 
 # doaslam_add_test(MODULE <module> NAME <name> SRCS ... LINK ... [LABELS ...])
@@ -56,6 +62,7 @@ function(doaslam_add_test)
   target_link_libraries(${tgt} PRIVATE ${ARG_LINK} GTest::gtest GTest::gtest_main)
   target_include_directories(${tgt} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   doaslam_target_defaults(${tgt})
+  target_precompile_headers(${tgt} PRIVATE ${DOASLAM_PRECOMPILED_HEADERS} <gtest/gtest.h>)
   include(GoogleTest)
   gtest_discover_tests(${tgt}
     TEST_PREFIX "${ARG_MODULE}/"

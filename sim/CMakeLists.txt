@@ -30,4 +30,6 @@ doaslam_add_library(NAME sim
   PUBLIC_LINK doaslam::dataset doaslam::core
   PRIVATE_LINK Threads::Threads mujoco::mujoco PkgConfig::OSMESA)
 # the image-source loop vectorises its square roots only when they need not set errno
-set_source_files_properties(src/rir.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# (a precompiled header made without that flag cannot serve it)
+set_source_files_properties(src/rir.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno
+                            SKIP_PRECOMPILE_HEADERS ON)

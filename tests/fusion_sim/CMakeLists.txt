@@ -4,10 +4,5 @@ doaslam_add_test(MODULE fusion_sim
   SRCS
     doa_estimates_test.cpp
     simulated_fusion_test.cpp
-    ${PROJECT_SOURCE_DIR}/apps/src/method_runner.cpp
-    ${PROJECT_SOURCE_DIR}/apps/src/cli_util.cpp
-    ${PROJECT_SOURCE_DIR}/apps/src/mask_evaluation.cpp
-    ${PROJECT_SOURCE_DIR}/apps/src/progress_bar.cpp
-  LINK doaslam::sim doaslam::dataset doaslam::eval
+  LINK doaslam_runner
   LABELS render)
-target_include_directories(fusion_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/src)
