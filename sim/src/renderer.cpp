@@ -5,10 +5,12 @@
 #include <GL/osmesa.h>
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <mutex>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -36,6 +38,28 @@ struct ModelDeleter {
 struct DataDeleter {
   void operator()(mjData* d) const { mj_deleteData(d); }
 };
+
+// The image rectangle that a sphere (centre p_in_cam, radius_m) can cover: the range of X/Z and Y/Z
+// over its bounding box, a pixel more on each side; the whole image when the sphere reaches the
+// near plane or has no bound (radius 0: MuJoCo's planes).
+cv::Rect SphereImageBounds(const Eigen::Vector3d& p_in_cam, double radius_m,
+                           const PinholeCamera& K, double near_m) {
+  const cv::Rect image(0, 0, K.width, K.height);
+  const double z_near = p_in_cam.z() - radius_m, z_far = p_in_cam.z() + radius_m;
+  if (radius_m <= 0.0 || z_near <= near_m) return image;
+  // X/Z over X in [c - r, c + r], Z in [z_near, z_far]: the smallest at the smallest X, divided by
+  // the nearest Z when X < 0 and by the farthest otherwise; the largest the other way round
+  const auto pixel_range = [&](double c, double f, double principal, double limit) {
+    const double lo = c - radius_m, hi = c + radius_m;
+    const double first = principal + f * lo / (lo < 0 ? z_near : z_far) - 1.0;
+    const double last = principal + f * hi / (hi > 0 ? z_near : z_far) + 1.0;
+    return std::pair{static_cast<int>(std::floor(std::clamp(first, -1.0, limit))),
+                     static_cast<int>(std::ceil(std::clamp(last, -1.0, limit)))};
+  };
+  const auto [u0, u1] = pixel_range(p_in_cam.x(), K.fx, K.cx, K.width);
+  const auto [v0, v1] = pixel_range(p_in_cam.y(), K.fy, K.cy, K.height);
+  return cv::Rect(cv::Point(u0, v0), cv::Point(u1 + 1, v1 + 1)) & image;
+}
 
 // camera axes: optical (x right, y down, z forward) = MuJoCo (x right, y up, -z forward)
 // diag(1,-1,-1)
@@ -224,9 +248,12 @@ void Renderer::Render(RenderedFrame* frame, bool with_mask) {
   // instance-mask pass (ALGORITHMS.md §7.8): the instance bodies' geoms alone, in segmentation
   // colours (segid + 1, segid indexing the scene's geoms); a pixel is theirs only where this depth
   // is the colour pass's, so a static geom in front still hides them. Drawing the room again
-  // would cost most of the pass.
+  // would cost most of the pass; reading back only the rectangle their bounding spheres can cover
+  // saves most of the rest.
   const int scene_geoms = r.scene.ngeom;
   std::vector<std::uint16_t> instance_of_segid(static_cast<std::size_t>(scene_geoms) + 1, 0);
+  const Eigen::Isometry3d cam_from_world = frame->world_from_cam.inverse();
+  cv::Rect covered;
   int kept = 0;
   for (int g = 0; g < scene_geoms; ++g) {
     const mjvGeom& geom = r.scene.geoms[g];
@@ -235,26 +262,31 @@ void Renderer::Render(RenderedFrame* frame, bool with_mask) {
     if (instance == 0) continue;
     instance_of_segid[static_cast<std::size_t>(geom.segid) + 1] =
         static_cast<std::uint16_t>(instance);
+    const Eigen::Vector3d p_in_world(geom.pos[0], geom.pos[1], geom.pos[2]);
+    covered |= SphereImageBounds(cam_from_world * p_in_world, m->geom_rbound[geom.objid],
+                                 r.intrinsics, n);
     r.scene.geoms[kept++] = geom;
   }
   r.scene.ngeom = kept;  // the next Render's mjv_updateScene rebuilds the list
   frame->instance_ids.create(H, W, CV_16UC1);
-  if (kept == 0) {
-    frame->instance_ids.setTo(0);
-    return;
-  }
+  frame->instance_ids.setTo(0);
+  if (covered.empty()) return;
   r.scene.flags[mjRND_SEGMENT] = 1;
   r.scene.flags[mjRND_IDCOLOR] = 1;
   mjr_render(r.viewport, &r.scene, &r.context);
-  mjr_readPixels(r.seg.data(), r.seg_depth.data(), r.viewport, &r.context);
-  for (int row = 0; row < H; ++row) {
-    const auto src = static_cast<std::size_t>((H - 1 - row) * W);
-    auto* ids = frame->instance_ids.ptr<std::uint16_t>(row);
-    for (int col = 0; col < W; ++col) {
-      const std::size_t i = src + static_cast<std::size_t>(col);
+  // OpenGL's rectangle counts rows from the bottom
+  const mjrRect readback{covered.x, H - covered.y - covered.height, covered.width, covered.height};
+  mjr_readPixels(r.seg.data(), r.seg_depth.data(), readback, &r.context);
+  for (int row = covered.y; row < covered.y + covered.height; ++row) {
+    const int from_bottom = covered.y + covered.height - 1 - row;
+    const auto seg_row = static_cast<std::size_t>(from_bottom * covered.width);
+    const auto depth_row = static_cast<std::size_t>((H - 1 - row) * W + covered.x);
+    auto* ids = frame->instance_ids.ptr<std::uint16_t>(row) + covered.x;
+    for (int col = 0; col < covered.width; ++col) {
+      const std::size_t i = seg_row + static_cast<std::size_t>(col);
       const std::size_t code = r.seg[3 * i] + (std::size_t{r.seg[3 * i + 1]} << 8) +
                                (std::size_t{r.seg[3 * i + 2]} << 16);
-      const bool in_front = r.seg_depth[i] <= r.depth[i];
+      const bool in_front = r.seg_depth[i] <= r.depth[depth_row + static_cast<std::size_t>(col)];
       ids[col] = in_front && code < instance_of_segid.size() ? instance_of_segid[code] : 0;
     }
   }

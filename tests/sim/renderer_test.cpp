@@ -179,7 +179,9 @@ TEST(Renderer, MaskMatchesProjectedBox) {
 // A static wall in front of the left half of the image, body 7 behind it, body 8 behind body 7:
 // every pixel's id is the object whose depth it shows (only front faces face the camera: 7's at
 // 2.4 m, 8's at 2.9 m, the wall's at 1.49 m), so the wall hides part of 7, and 7 part of 8.
-TEST(Renderer, MaskIsWhatTheDepthShows) {
+// A static wall 1.5 m ahead covering x < 0, body 7 (a box 0.6 x 0.4 x 0.2 m) and body 8 (0.8 x 0.6 x
+// 0.2 m)
+SceneModel WallAndTwoBoxes() {
   SceneModel scene = TinyScene(R"(<geom type="box" pos="-0.5 0 1.5" size="0.5 1 0.01"/>)",
                                R"(<geom type="box" size="0.3 0.2 0.1"/>)");
   const std::string second = R"(<body name="other" mocap="true"><geom type="box" size="0.4 0.3 0.1"/>
@@ -187,7 +189,11 @@ TEST(Renderer, MaskIsWhatTheDepthShows) {
   </worldbody>)";
   scene.mjcf.replace(scene.mjcf.find("</worldbody>"), std::string("</worldbody>").size(), second);
   scene.bodies.push_back({"other", 8});
-  Renderer renderer(scene);
+  return scene;
+}
+
+TEST(Renderer, MaskIsWhatTheDepthShows) {
+  Renderer renderer(WallAndTwoBoxes());
   renderer.SetCameraPose(Eigen::Isometry3d::Identity());
   renderer.SetBodyPose(0, Pose({0.0, -0.1, 2.5}));
   renderer.SetBodyPose(1, Pose({0.25, 0.1, 3.0}));
@@ -222,6 +228,39 @@ TEST(Renderer, MaskIsWhatTheDepthShows) {
   EXPECT_NEAR(count[8], eight, 0.1 * eight);
   EXPECT_NEAR(wall_over_7, seven, 0.1 * seven) << "the wall hides the left half of 7";
   EXPECT_NEAR(seven_over_8, seven_on_eight, 0.1 * seven_on_eight) << "7 hides part of 8";
+}
+
+// The mask pass reads back only the rectangle the robots' bounding spheres can cover: 8 across the
+// image's right border keeps every pixel it shows, and 7 so near that its front face (0.15 m
+// away) fills the image is read whole.
+TEST(Renderer, MaskHoldsAtTheImageBorderAndUpClose) {
+  Renderer renderer(WallAndTwoBoxes());
+  const PinholeCamera& K = renderer.Intrinsics();
+  renderer.SetCameraPose(Eigen::Isometry3d::Identity());
+  renderer.SetBodyPose(0, Pose({0.0, 0.0, -5.0}));  // behind the camera
+  // 8's front face spans x/z 0.59 to 0.86; its side face at x = 1.7 m, 2.9 to 3.1 m deep, shows too
+  renderer.SetBodyPose(1, Pose({2.1, 0.1, 3.0}));
+  RenderedFrame frame;
+  renderer.Render(&frame);
+  int eight = 0;
+  for (int v = 0; v < K.height; ++v) {
+    for (int u = 0; u < K.width; ++u) {
+      const double z = frame.depth_m.at<float>(v, u);
+      const bool on_8 = z > 2.89 && z < 3.11;
+      ASSERT_EQ(frame.instance_ids.at<std::uint16_t>(v, u), on_8 ? 8 : 0) << u << "," << v;
+      eight += std::abs(z - 2.9) < 0.01;
+    }
+  }
+  // the front face from x/z = 1.7/2.9 to the border's (u = W - 1/2), over 8's rows
+  const double border = (K.width - 0.5 - K.cx) / K.fx;
+  const double expected = (border - 1.7 / 2.9) * (0.6 / 2.9) * K.fx * K.fy;
+  EXPECT_NEAR(eight, expected, 0.1 * expected);
+
+  renderer.SetBodyPose(0, Pose({0.0, 0.0, 0.25}));
+  renderer.Render(&frame);
+  cv::Mat on_7 = (cv::abs(frame.depth_m - 0.15) < 0.001);
+  EXPECT_EQ(cv::countNonZero(on_7), K.width * K.height);
+  EXPECT_EQ(cv::countNonZero(frame.instance_ids == 7), K.width * K.height);
 }
 
 TEST(Renderer, BadSceneIsAnInputError) {
