@@ -263,6 +263,38 @@ TEST(Renderer, MaskHoldsAtTheImageBorderAndUpClose) {
   EXPECT_EQ(cv::countNonZero(frame.instance_ids == 7), K.width * K.height);
 }
 
+// Both passes read back 3 bytes per pixel and take the rows as packed without padding: the colour
+// pass the whole 161-pixel-wide image, the mask pass a rectangle of any width. A box at 16
+// distances and three offsets gives read-back widths of every remainder modulo 4 (its bounding
+// sphere spans about 40–30 px); a padded row would shift the colours or ids of every row after the
+// first against the depth (the background is black and has no depth).
+TEST(Renderer, MaskRowsStayInPlaceForEveryReadBackWidth) {
+  SceneModel scene = TinyScene("", R"(<geom type="box" size="0.3 0.2 0.1"/>)");
+  const std::string size_160 = R"(offwidth="160" offheight="120")";
+  scene.mjcf.replace(scene.mjcf.find(size_160), size_160.size(),
+                     R"(offwidth="161" offheight="121")");
+  Renderer renderer(scene);
+  const PinholeCamera& K = renderer.Intrinsics();
+  ASSERT_EQ(K.width, 161);
+  renderer.SetCameraPose(Eigen::Isometry3d::Identity());
+  RenderedFrame frame;
+  for (const double x_m : {-0.4, 0.0, 0.35}) {
+    for (int k = 0; k < 16; ++k) {
+      const double z_m = 2.0 + 0.05 * k;
+      renderer.SetBodyPose(0, Pose({x_m, 0.05, z_m}));
+      renderer.Render(&frame);
+      const cv::Mat shows_box = frame.depth_m > 0.0f;
+      const cv::Mat has_id = frame.instance_ids == 7;
+      ASSERT_GT(cv::countNonZero(shows_box), 100) << "x " << x_m << " m, z " << z_m << " m";
+      EXPECT_EQ(cv::countNonZero(shows_box != has_id), 0) << "x " << x_m << " m, z " << z_m << " m";
+      EXPECT_EQ(cv::countNonZero(frame.instance_ids != 0 & frame.instance_ids != 7), 0);
+      cv::Mat gray;
+      cv::cvtColor(frame.bgr, gray, cv::COLOR_BGR2GRAY);
+      EXPECT_EQ(cv::countNonZero((gray > 0) != shows_box), 0) << "the colour pass's rows";
+    }
+  }
+}
+
 TEST(Renderer, BadSceneIsAnInputError) {
   SceneModel scene = TinyScene("<geom type=\"nosuch\"/>", "");
   ExpectErrorContaining<InputError>([&] { Renderer{scene}; }, {"MJCF scene: ", "nosuch"});
