@@ -290,6 +290,7 @@ void RunBench(const BenchArgs& args) {
     throw InputError(
         "bench: --duration shortens a simulated --scenario; it does not apply to --seq");
   }
+  RequireOutputFiles({{"-o", args.output}});
   std::optional<ScratchFolder> scratch;
   std::filesystem::path dir = args.seq;
   std::string label = args.seq;

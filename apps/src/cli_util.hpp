@@ -28,6 +28,11 @@ CLI::Validator NonNegative();
 /// not a folder" when a file is in the way.
 void CreateOutputFolder(const std::filesystem::path& dir, const std::string& option);
 
+/// Throws InputError "<option> PATH: ..." for the first output file (option, path; empty paths are
+/// skipped) that could not be written: its folder does not exist, or PATH is a folder. Commands
+/// call it before anything is computed, so that one bad output path loses no other output.
+void RequireOutputFiles(const std::vector<std::pair<std::string, std::string>>& outputs);
+
 /// Throws InputError "<option> PATH: ..." for the first output (option, path; empty paths are
 /// skipped) that would write over a part of `seq` (Sequence::Owns), before anything is computed.
 void RefuseOutputsInto(const dataset::Sequence& seq,

@@ -105,6 +105,7 @@ void RunDoa(const DoaArgs& args) {
   if (args.seq.empty() == args.wav.empty()) {
     throw InputError("give either a sequence folder SEQ or --wav FILE.wav");
   }
+  RequireOutputFiles({{"-o", args.output}, {"--weights", args.weights}});
   if (args.sources != "speech" && args.sources != "robots") {
     throw InputError("--sources '" + args.sources + "': expected speech or robots");
   }

@@ -162,6 +162,7 @@ std::string MatchesText(const eval::DoaMetrics& m) {
 }
 
 void RunDoa(const EvalArgs& args) {
+  RequireOutputFiles({{"--matches", args.matches}});
   std::filesystem::path gt_file = args.groundtruth;
   if (std::filesystem::is_directory(gt_file)) {
     // a sequence folder: none of its files or image folders is an output

@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -41,7 +42,7 @@ namespace fs = std::filesystem;
 
 struct LeaderboardArgs {
   std::vector<std::string> inputs;
-  std::string methods;  // empty: DefaultMethods()
+  std::optional<std::string> methods;  // not given: DefaultMethods()
   std::string output;
   int jobs = 1;
 };
@@ -123,6 +124,35 @@ struct CachedRun {
   cv::Mat sample_frame;
 };
 
+// Runs the task and writes its products into its run folder; returns the run's info.json content.
+nlohmann::json RunIntoCache(const Task& task,
+                            const std::function<void(std::size_t, std::size_t)>& progress) {
+  const auto seq = dataset::Sequence::Open(task.sequence);
+  RunRequest request{.method = task.method, .keep_weights = task.method.UsesDoa()};
+  const RunOutput out = RunOnSequence(seq, request, progress);
+  dataset::WriteTumTrajectory(task.run_dir / "traj.txt", out.trajectory);
+  if (task.method.UsesDoa()) dataset::WriteDoaEstimates(task.run_dir / "doa.txt", out.doa);
+  if (out.weights && !out.weights->t_s.empty()) {
+    dataset::WriteDoaWeightTable(task.run_dir / "weights.csv", *out.weights);
+  }
+  if (!out.sample_frame.empty()) dataset::WritePng(task.run_dir / "sample.png", out.sample_frame);
+  const StateCounts counts = CountStates(out.frames);
+  const auto& t = out.timings;
+  nlohmann::json info = {{"frames", out.frames.size()}, {"lost", counts.lost},
+                         {"uninitialised", counts.not_initialised},
+                         {"odometry_frames", counts.odometry_frames}, {"vo_s", t.vo_compute_s},
+                         {"doa_s", t.doa_compute_s}, {"wall_s", t.wall_s},
+                         {"audio_s", t.audio_duration_s}};
+  if (out.inliers_counted > 0) {
+    info["inliers_on_moving"] = {out.inliers_on_moving, out.inliers_counted};
+  }
+  if (out.zones) {
+    info["zones"] = {out.zones->predicted_px, out.zones->truth_px, out.zones->intersection_px,
+                     out.zones->union_px};
+  }
+  return info;
+}
+
 // Runs the task unless its cache is complete; returns the cached products.
 CachedRun RunOrLoad(const Task& task, const std::function<void(std::size_t, std::size_t)>& progress) {
   const std::string key = SequenceKey(task.sequence, task.method.Name());
@@ -133,25 +163,13 @@ CachedRun RunOrLoad(const Task& task, const std::function<void(std::size_t, std:
     fs::create_directories(task.run_dir);
     nlohmann::json info;
     try {
-      const auto seq = dataset::Sequence::Open(task.sequence);
-      RunRequest request{.method = task.method, .keep_weights = task.method.UsesDoa()};
-      const RunOutput out = RunOnSequence(seq, request, progress);
-      dataset::WriteTumTrajectory(task.run_dir / "traj.txt", out.trajectory);
-      if (task.method.UsesDoa()) dataset::WriteDoaEstimates(task.run_dir / "doa.txt", out.doa);
-      if (out.weights && !out.weights->t_s.empty()) dataset::WriteDoaWeightTable(task.run_dir / "weights.csv", *out.weights);
-      if (!out.sample_frame.empty()) dataset::WritePng(task.run_dir / "sample.png", out.sample_frame);
-      const StateCounts counts = CountStates(out.frames);
-      const auto& t = out.timings;
-      info = {{"frames", out.frames.size()}, {"lost", counts.lost}, {"uninitialised", counts.not_initialised},
-              {"odometry_frames", counts.odometry_frames}, {"vo_s", t.vo_compute_s},
-              {"doa_s", t.doa_compute_s}, {"wall_s", t.wall_s}, {"audio_s", t.audio_duration_s}};
-      if (out.inliers_counted > 0) info["inliers_on_moving"] = {out.inliers_on_moving, out.inliers_counted};
-      if (out.zones) {
-        info["zones"] = {out.zones->predicted_px, out.zones->truth_px, out.zones->intersection_px, out.zones->union_px};
-      }
+      info = RunIntoCache(task, progress);
     } catch (const InputError& e) {
       // a sequence the method cannot run on is a result; an I/O failure is not, and is not cached
       info = {{"failure", e.what()}};
+    } catch (...) {
+      fs::remove_all(task.run_dir);
+      throw;
     }
     dataset::WriteTextFile(task.run_dir / "info.json", info.dump(2));
     dataset::WriteTextFile(key_file, key);  // last: marks the run complete
@@ -212,27 +230,31 @@ eval::MethodResult Score(const Task& task, const CachedRun& run, const dataset::
 
 // The methods of --methods (DefaultMethods() when not given), each once: `vo+doa:dprtf` is
 // `vo+doa` and would share its run folder.
-std::vector<MethodSpec> ParseMethodList(const std::string& list) {
-  if (list.empty()) return DefaultMethods();
+std::vector<MethodSpec> ParseMethodList(const std::optional<std::string>& list) {
+  if (!list) return DefaultMethods();
   std::vector<MethodSpec> methods;
-  for (std::size_t start = 0; start <= list.size();) {
-    const auto comma = std::min(list.find(',', start), list.size());
-    const std::string name = list.substr(start, comma - start);
-    if (!name.empty()) {
-      MethodSpec method;
-      try {
-        method = ParseMethod(name);
-      } catch (const InputError& e) {
-        throw InputError(std::string("--methods: ") + e.what());
-      }
-      const bool seen = std::any_of(methods.begin(), methods.end(),
-                                    [&](const MethodSpec& m) { return m.Name() == method.Name(); });
-      if (seen) throw InputError("--methods: '" + name + "' is listed twice (as " + method.Name() + ")");
-      methods.push_back(method);
+  int position = 1;
+  for (std::size_t start = 0; start <= list->size(); ++position) {
+    const auto comma = std::min(list->find(',', start), list->size());
+    const std::string name = list->substr(start, comma - start);
+    if (name.empty()) {
+      throw InputError("--methods '" + *list + "': entry " + std::to_string(position) +
+                       " is empty; expected comma-separated method names");
     }
+    MethodSpec method;
+    try {
+      method = ParseMethod(name);
+    } catch (const InputError& e) {
+      throw InputError(std::string("--methods: ") + e.what());
+    }
+    const bool seen = std::any_of(methods.begin(), methods.end(),
+                                  [&](const MethodSpec& m) { return m.Name() == method.Name(); });
+    if (seen) {
+      throw InputError("--methods: '" + name + "' is listed twice (as " + method.Name() + ")");
+    }
+    methods.push_back(method);
     start = comma + 1;
   }
-  if (methods.empty()) throw InputError("--methods is empty");
   return methods;
 }
 
@@ -261,6 +283,7 @@ void RunLeaderboard(const LeaderboardArgs& args) {
   std::vector<dataset::Sequence> opened;
   for (const auto& seq_dir : sequences) opened.push_back(dataset::Sequence::Open(seq_dir));
   const fs::path out_dir(args.output);
+  const bool new_folder = !fs::exists(out_dir);
   CreateOutputFolder(out_dir, "-o");
   fs::create_directories(out_dir / "runs");
 
@@ -303,7 +326,12 @@ void RunLeaderboard(const LeaderboardArgs& args) {
   std::vector<std::thread> pool;
   for (int j = 0; j < std::max(1, args.jobs); ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  if (error) {
+    // a report folder this call made holds no report: gone with the error (an existing one keeps
+    // the runs cached before and during this call)
+    if (new_folder) fs::remove_all(out_dir);
+    std::rethrow_exception(error);
+  }
 
   // score, tabulate, report
   std::vector<eval::MethodResult> results;

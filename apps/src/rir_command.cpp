@@ -83,6 +83,7 @@ Eigen::Matrix3Xd ParseMics(const std::string& text) {
 }
 
 void RunRir(const RirArgs& args) {
+  RequireOutputFiles({{"-o", args.output}});
   sim::ShoeboxRoom room{.size_m = ParsePoint(args.room, "--room"), .c_mps = args.c_mps};
   sim::RirOptions options{.fs_hz = args.fs_hz,
                           .num_samples = args.samples,

@@ -111,6 +111,7 @@ void Run(const RunArgs& args) {
   const dataset::Sequence seq = dataset::Sequence::Open(args.seq, options);
   for (const auto& w : seq.Warnings()) std::cerr << w << "\n";
   RefuseOutputsInto(seq, {{"-o", args.output}, {"--stats", args.stats}, {"--masks", args.masks}});
+  RequireOutputFiles({{"-o", args.output}, {"--stats", args.stats}});
   RunRequest request{.method = method, .masks_dir = args.masks, .source_radius_m = args.source_radius_m};
   request.pipeline.realtime = args.realtime;
   try {

@@ -20,9 +20,12 @@ void RequireParentDir(const std::filesystem::path& file) {
 void WriteAtomically(const std::filesystem::path& file,
                      const std::function<void(const std::filesystem::path& tmp)>& write) {
   RequireParentDir(file);
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) {
+    throw IoError("cannot write '" + file.string() + "': it is a folder; expected a file path");
+  }
   auto tmp = file;
   tmp += ".tmp";
-  std::error_code ec;
   try {
     write(tmp);
   } catch (...) {

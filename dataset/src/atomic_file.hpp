@@ -10,7 +10,7 @@ namespace doaslam::dataset::detail {
 
 /// Calls `write` on "<file>.tmp" and renames that onto `file`, so a reader never sees half a file.
 /// The temporary file is removed when `write` throws or the rename fails. Throws IoError naming
-/// the path (and whether the parent folder exists) on failure.
+/// the path on failure: its parent folder does not exist, it is a folder, or writing failed.
 void WriteAtomically(const std::filesystem::path& file,
                      const std::function<void(const std::filesystem::path& tmp)>& write);
 

@@ -314,4 +314,37 @@ TEST(Cli, EvalMaskScoresAFolderOfMasksAndRejectsBadOnes) {
   EXPECT_TRUE(Contains(unmatched.output, "has a ground-truth mask within 1 ms of it")) << unmatched.output;
 }
 
+// Every output file is checked before anything is computed: a --stats path in a missing folder
+// leaves no trajectory behind, and a folder given as a file is named as such (not as a failed
+// rename of a temporary file).
+TEST(Cli, OutputFilesThatCannotBeWrittenAreRefusedFirst) {
+  doaslam::testing::TempDir tmp;
+  const auto missing = tmp.Path() / "none" / "out.csv";
+  const auto folder = tmp.Path() / "folder";
+  std::filesystem::create_directories(folder);
+  const std::string slice = kTumSlice.string(), traj = (tmp.Path() / "t.txt").string();
+  const std::string in_missing =
+      ": the folder '" + missing.parent_path().string() + "' does not exist";
+  const std::string is_folder =
+      folder.string() + ": is a folder; expected the path of a file to write";
+  const std::pair<std::string, std::string> refused[] = {
+      {"run " + slice + " --method vo -o " + traj + " --stats " + missing.string(),
+       "--stats " + missing.string() + in_missing},
+      {"run " + slice + " --method vo -o " + folder.string(), "-o " + is_folder},
+      {"doa " + slice + " -o " + traj + " --weights " + folder.string(), "--weights " + is_folder},
+      {"eval doa " + slice + " " + slice + "/groundtruth.txt --matches " + missing.string(),
+       "--matches " + missing.string() + in_missing},
+      {"rir --room 6,5,3 --source 2,2,1.5 --mics 3,3,1.5 --t60 0.3 -o " + folder.string(),
+       "-o " + is_folder},
+      {"bench --seq " + slice + " -o " + missing.string(), "-o " + missing.string() + in_missing},
+  };
+  for (const auto& [command, message] : refused) {
+    const CliRun run = Doaslam(command);
+    EXPECT_EQ(run.exit_code, 2) << command << "\n" << run.output;
+    EXPECT_TRUE(Contains(run.output, message)) << command << "\n" << run.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(traj));
+  EXPECT_TRUE(std::filesystem::is_empty(folder));
+}
+
 }  // namespace

@@ -143,6 +143,10 @@ TEST(LeaderboardCli, BadInputExitsWith2) {
   // vo+doa:dprtf is vo+doa: both would share one run folder
   expect_bad(kTumSlice.string() + " --methods vo+doa,vo+doa:dprtf -o " + (tmp.Path() / "r").string(),
              "--methods: 'vo+doa:dprtf' is listed twice (as vo+doa)");
+  expect_bad(kTumSlice.string() + " --methods vo,,doaslam -o " + (tmp.Path() / "r").string(),
+             "--methods 'vo,,doaslam': entry 2 is empty; expected comma-separated method names");
+  expect_bad(kTumSlice.string() + " --methods '' -o " + (tmp.Path() / "r").string(),
+             "--methods '': entry 1 is empty");
   std::filesystem::create_directories(tmp.Path() / "a");
   std::filesystem::create_directories(tmp.Path() / "b");
   std::filesystem::create_directory_symlink(std::filesystem::absolute(kTumSlice), tmp.Path() / "a" / "s");
@@ -168,6 +172,45 @@ TEST(LeaderboardCli, BadInputExitsWith2) {
                  (tmp.Path() / "r").string(),
              (tmp.Path() / "broken" / "groundtruth.txt").string() + ":2: expected 8 numbers, got 2");
   EXPECT_FALSE(std::filesystem::exists(tmp.Path() / "r")) << "nothing written for bad input";
+}
+
+// An image that cannot be read stops the leaderboard (it is no result of a method): the report
+// folder the call made is gone with it, and one that existed keeps no folder of the failed run.
+TEST(LeaderboardCli, AnUnreadableImageLeavesNoReportFolder) {
+  doaslam::testing::TempDir tmp;
+  const auto seq = tmp.Path() / "garbled";
+  std::filesystem::create_directories(seq / "rgb");
+  for (const char* name : {"rgb.txt", "depth.txt", "groundtruth.txt"}) {
+    std::filesystem::copy_file(kTumSlice / name, seq / name);
+  }
+  namespace fs = std::filesystem;
+  fs::create_directory_symlink(fs::absolute(kTumSlice / "depth"), seq / "depth");
+  for (const auto& e : fs::directory_iterator(kTumSlice / "rgb")) {
+    fs::create_symlink(fs::absolute(e.path()), seq / "rgb" / e.path().filename());
+  }
+  // an image from the middle of rgb.txt, which the association keeps
+  std::ifstream list(seq / "rgb.txt");
+  std::string line, t, image;
+  for (int k = 0; k < 60 && std::getline(list, line);) {
+    if (!line.empty() && line[0] != '#') ++k;
+  }
+  std::istringstream(line) >> t >> image;
+  const auto garbled = seq / image;
+  std::filesystem::remove(garbled);
+  std::ofstream(garbled) << "not a png";
+  const std::string message = "cannot read image '" + garbled.string() + "'";
+
+  const std::string leaderboard = "leaderboard " + seq.string() + " --methods vo -o ";
+  const CliRun fresh = Doaslam(leaderboard + (tmp.Path() / "r").string());
+  EXPECT_EQ(fresh.exit_code, 2);
+  EXPECT_NE(fresh.output.find(message), std::string::npos) << fresh.output;
+  EXPECT_FALSE(std::filesystem::exists(tmp.Path() / "r"));
+
+  std::filesystem::create_directories(tmp.Path() / "old");
+  const CliRun existing = Doaslam(leaderboard + (tmp.Path() / "old").string());
+  EXPECT_EQ(existing.exit_code, 2);
+  EXPECT_NE(existing.output.find(message), std::string::npos) << existing.output;
+  EXPECT_FALSE(std::filesystem::exists(tmp.Path() / "old" / "runs" / "garbled" / "vo"));
 }
 
 }  // namespace

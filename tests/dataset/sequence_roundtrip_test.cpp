@@ -6,6 +6,7 @@
 
 #include "doaslam/dataset/image_io.hpp"
 #include "doaslam/dataset/sequence.hpp"
+#include "doaslam/dataset/text_file.hpp"
 #include "doaslam/error.hpp"
 #include "support/expect_error.hpp"
 #include "support/synthetic_sequence.hpp"
@@ -104,6 +105,17 @@ TEST(SequenceWriter, MissingParentFolderIsNamed) {
   TempDir tmp;
   ExpectErrorContaining<IoError>([&] { SequenceWriter w(tmp.Path() / "no" / "seq", false); },
                                  {"does not exist", (tmp.Path() / "no").string()});
+}
+
+// Every file writer goes through WriteAtomically: a folder where the file should go is named as
+// such, and the folder is left as it was.
+TEST(WriteTextFile, AFolderAtThePathIsNamed) {
+  TempDir tmp;
+  std::filesystem::create_directories(tmp.Path() / "out.txt");
+  ExpectErrorContaining<IoError>([&] { WriteTextFile(tmp.Path() / "out.txt", "x\n"); },
+                                 {(tmp.Path() / "out.txt").string(), "it is a folder"});
+  EXPECT_TRUE(std::filesystem::is_empty(tmp.Path() / "out.txt"));
+  EXPECT_FALSE(std::filesystem::exists(tmp.Path() / "out.txt.tmp"));
 }
 
 }  // namespace
