@@ -47,6 +47,13 @@ CLI::Validator NonNegative() {
   return Compare(">= 0", [](double v) { return v >= 0.0; });
 }
 
+void RequireOneSubcommand(CLI::App& app) {
+  app.require_subcommand(0, 1);
+  app.final_callback([&app] {
+    if (app.get_subcommands().empty()) throw CLI::RequiredError("A subcommand");
+  });
+}
+
 void CreateOutputFolder(const std::filesystem::path& dir, const std::string& option) {
   if (std::filesystem::exists(dir) && !std::filesystem::is_directory(dir)) {
     throw InputError(option + " " + dir.string() + ": exists and is not a folder");

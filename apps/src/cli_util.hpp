@@ -24,6 +24,11 @@ std::string Fmt(const char* format, double value);
 CLI::Validator Positive();
 CLI::Validator NonNegative();
 
+/// Makes `app` take exactly one of its subcommands, with an unknown one named ("The following
+/// arguments were not expected: frobnicate") rather than reported as no subcommand at all, which
+/// is what CLI11's require_subcommand(1) says.
+void RequireOneSubcommand(CLI::App& app);
+
 /// Creates the output folder `dir` (and its parents); throws InputError "<option> DIR: exists and is
 /// not a folder" when a file is in the way.
 void CreateOutputFolder(const std::filesystem::path& dir, const std::string& option);

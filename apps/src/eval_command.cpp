@@ -245,7 +245,7 @@ void RunMask(const EvalArgs& args) {
 
 void RegisterEvalCommand(CLI::App& app) {
   auto* eval_cmd = app.add_subcommand("eval", "Evaluate estimates against ground truth");
-  eval_cmd->require_subcommand(1);
+  RequireOneSubcommand(*eval_cmd);
 
   auto ate_args = std::make_shared<EvalArgs>();
   auto* ate = eval_cmd->add_subcommand("ate", "Absolute trajectory error (TUM evaluate_ate)");

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <opencv2/core.hpp>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
 #include "doaslam/error.hpp"
 #include "doaslam/version.hpp"
@@ -15,7 +16,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"doaslam: audio-visual dynamic SLAM toolkit (DOA-masked RGB-D odometry)", "doaslam"};
   app.set_version_flag("--version", std::string("doaslam ") + doaslam::kVersion);
-  app.require_subcommand(1);
+  doaslam::apps::RequireOneSubcommand(app);
   // OpenCV's own workers off: results are reproducible, and the pipeline's two threads are the
   // only parallelism
   cv::setNumThreads(1);

@@ -52,7 +52,9 @@ TEST(Cli, BadUsageExitsWith2) {
     EXPECT_TRUE(Contains(run.output, message)) << args << "\n" << run.output;
   };
   expect_bad("", "A subcommand is required");
-  expect_bad("no-such-command", "A subcommand is required");
+  expect_bad("no-such-command", "The following argument was not expected: no-such-command");
+  expect_bad("eval", "A subcommand is required");
+  expect_bad("eval no-such-metric", "The following argument was not expected: no-such-metric");
   expect_bad("info", "SEQ is required");
   expect_bad("info " + kTumSlice.string() + " --max-diff -1", "--max-diff: must be > 0, got -1");
   expect_bad("info " + kTumSlice.string() + " --max-diff x", "--max-diff: expected a number, got 'x'");
