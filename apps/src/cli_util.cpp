@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <stdexcept>
 #include <thread>
 
@@ -21,7 +22,7 @@ std::string Fmt(const char* format, double value) {
 
 namespace {
 
-CLI::Validator Compare(const char* rule, bool (*ok)(double)) {
+CLI::Validator Compare(const std::string& rule, const std::function<bool(double)>& ok) {
   return CLI::Validator(
       [rule, ok](std::string& text) -> std::string {
         double value = 0.0;
@@ -32,7 +33,7 @@ CLI::Validator Compare(const char* rule, bool (*ok)(double)) {
           used = 0;
         }
         if (used != text.size() || !std::isfinite(value)) return "expected a number, got '" + text + "'";
-        return ok(value) ? std::string() : "must be " + std::string(rule) + ", got " + text;
+        return ok(value) ? std::string() : "must be " + rule + ", got " + text;
       },
       rule);
 }
@@ -45,6 +46,19 @@ CLI::Validator Positive() {
 
 CLI::Validator NonNegative() {
   return Compare(">= 0", [](double v) { return v >= 0.0; });
+}
+
+CLI::Validator Finite() {
+  return Compare("finite", [](double) { return true; });
+}
+
+CLI::Validator AtLeast(double minimum) {
+  return Compare(">= " + Fmt("%g", minimum), [minimum](double v) { return v >= minimum; });
+}
+
+CLI::Validator InRange(double lo, double hi) {
+  return Compare("in [" + Fmt("%g", lo) + ", " + Fmt("%g", hi) + "]",
+                 [lo, hi](double v) { return v >= lo && v <= hi; });
 }
 
 void RequireOneSubcommand(CLI::App& app) {

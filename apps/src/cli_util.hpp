@@ -23,6 +23,10 @@ std::string Fmt(const char* format, double value);
 /// PositiveNumber prints its range up to 1.8e308.
 CLI::Validator Positive();
 CLI::Validator NonNegative();
+/// Any finite number; one of at least `minimum` ("must be >= 250, got 1"); one in [lo, hi].
+CLI::Validator Finite();
+CLI::Validator AtLeast(double minimum);
+CLI::Validator InRange(double lo, double hi);
 
 /// Makes `app` take exactly one of its subcommands, with an unknown one named ("The following
 /// arguments were not expected: frobnicate") rather than reported as no subcommand at all, which

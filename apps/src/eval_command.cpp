@@ -3,6 +3,7 @@
 // `doaslam eval ate|rpe|doa GT EST`: trajectory error with the TUM benchmark's definitions, DOA
 // metrics as LOCATA defines them; `doaslam eval mask SEQ MASKS`: exclusion masks against the
 // sequence's instance masks.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -66,8 +67,10 @@ Trajectory ReadPoses(const std::string& path) {
 void AddCommonOptions(CLI::App* cmd, EvalArgs& args) {
   cmd->add_option("GT", args.groundtruth, "Ground-truth TUM trajectory")->required()->check(CLI::ExistingFile);
   cmd->add_option("EST", args.estimate, "Estimated TUM trajectory")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--offset", args.offset_s, "seconds added to the estimate's timestamps");
-  cmd->add_option("--scale", args.scale, "factor applied to the estimate's positions")->check(Positive());
+  cmd->add_option("--offset", args.offset_s, "seconds added to the estimate's timestamps")
+      ->check(Finite());
+  cmd->add_option("--scale", args.scale, "factor applied to the estimate's positions")
+      ->check(InRange(eval::kMinScale, eval::kMaxScale));
   cmd->add_flag("--json", args.json, "print one JSON object instead of lines");
 }
 
@@ -99,6 +102,10 @@ void RunAte(const EvalArgs& args) {
 }
 
 void RunRpe(const EvalArgs& args) {
+  if (args.delta_unit == "f" && !(args.delta >= 1 && args.delta == std::floor(args.delta))) {
+    throw InputError("--delta " + Fmt("%g", args.delta) +
+                     ": a spacing in frames (--delta-unit f) is a whole number >= 1");
+  }
   const Trajectory gt = ReadPoses(args.groundtruth);
   const Trajectory est = ReadPoses(args.estimate);
   const eval::RpeOptions options{.delta = args.delta,

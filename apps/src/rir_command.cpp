@@ -85,6 +85,9 @@ Eigen::Matrix3Xd ParseMics(const std::string& text) {
 void RunRir(const RirArgs& args) {
   RequireOutputFiles({{"-o", args.output}});
   sim::ShoeboxRoom room{.size_m = ParsePoint(args.room, "--room"), .c_mps = args.c_mps};
+  if (!(room.size_m.array() > 0.0).all()) {
+    throw InputError("--room '" + args.room + "': every side must be > 0 m");
+  }
   sim::RirOptions options{.fs_hz = args.fs_hz,
                           .num_samples = args.samples,
                           .max_order = args.order,
@@ -105,6 +108,14 @@ void RunRir(const RirArgs& args) {
     }
   } else {
     const auto beta = ParseNumbers(args.beta, 6, "--beta");
+    constexpr const char* kWalls[] = {"x=0", "x=Lx", "y=0", "y=Ly", "z=0", "z=Lz"};
+    for (std::size_t w = 0; w < 6; ++w) {
+      if (!(beta[w] >= 0.0 && beta[w] < 1.0)) {
+        throw InputError("--beta '" + args.beta + "': coefficient " + std::to_string(w + 1) +
+                         " (wall " + kWalls[w] + ") is " + Fmt("%g", beta[w]) +
+                         "; expected 0 <= beta < 1");
+      }
+    }
     std::copy(beta.begin(), beta.end(), room.beta.begin());
   }
   const Eigen::MatrixXf rir =
@@ -129,16 +140,25 @@ void RegisterRirCommand(CLI::App& app) {
                                "Reflection coefficients of walls x=0,x=Lx,y=0,y=Ly,z=0,z=Lz");
   t60->excludes(beta);
   beta->excludes(t60);
-  cmd->add_option("--fs", args->fs_hz, "Sample rate in Hz")->capture_default_str();
-  cmd->add_option("--c", args->c_mps, "Speed of sound in m/s")->capture_default_str();
-  cmd->add_option("--samples", args->samples, "RIR length in samples (default T60 * fs)");
+  t60->check(Positive());
+  // the 8 ms windowed sinc needs 2 taps: fs >= 250 Hz (ALGORITHMS.md §7.2)
+  cmd->add_option("--fs", args->fs_hz, "Sample rate in Hz")
+      ->capture_default_str()
+      ->check(AtLeast(250));
+  cmd->add_option("--c", args->c_mps, "Speed of sound in m/s")
+      ->capture_default_str()
+      ->check(Positive());
+  cmd->add_option("--samples", args->samples, "RIR length in samples (default T60 * fs)")
+      ->check(NonNegative());
   cmd->add_option("--order", args->order, "Maximum reflection order, -1 = all")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(AtLeast(-1));
   cmd->add_flag("--no-highpass", args->no_highpass, "Skip the Allen-Berkley high-pass filter");
   cmd->add_option("--mic-type", args->mic_type,
                   "omni|cardioid|hypercardioid|subcardioid|bidirectional")
       ->capture_default_str();
-  cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)");
+  cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)")
+      ->check(NonNegative());
   cmd->add_option("-o,--output", args->output, "Output WAV (32-bit float, one channel per mic)")
       ->required();
   cmd->callback([args] {

@@ -22,6 +22,10 @@ ErrorStatistics ComputeStatistics(std::vector<double> errors) {
   s.count = errors.size();
   s.sse = std::accumulate(errors.begin(), errors.end(), 0.0, [](double a, double e) { return a + e * e; });
   s.mean = std::accumulate(errors.begin(), errors.end(), 0.0) / n;
+  if (!std::isfinite(s.sse)) {
+    throw InputError("the errors (largest " + ::doaslam::detail::ValueToString(errors.back()) +
+                     ") overflow their sum of squares");
+  }
   s.rmse = std::sqrt(s.sse / n);
   const std::size_t mid = errors.size() / 2;
   s.median = errors.size() % 2 ? errors[mid] : 0.5 * (errors[mid - 1] + errors[mid]);

@@ -57,13 +57,17 @@ DeltaUnit ParseDeltaUnit(const std::string& text) {
 
 void AteOptions::Validate() const {
   association.Validate();
-  DOASLAM_CHECK_OPTION("AteOptions", scale, std::isfinite(scale) && scale > 0);
+  DOASLAM_CHECK_OPTION("AteOptions", scale, scale >= kMinScale && scale <= kMaxScale);
 }
 
 void RpeOptions::Validate() const {
   DOASLAM_CHECK_OPTION("RpeOptions", delta, std::isfinite(delta) && delta > 0);
+  // a spacing in frames is a whole number of them
+  DOASLAM_CHECK_OPTION("RpeOptions", delta,
+                       delta_unit == DeltaUnit::kSeconds ||
+                           (delta >= 1 && delta == std::floor(delta)));
   DOASLAM_CHECK_OPTION("RpeOptions", offset_s, std::isfinite(offset_s));
-  DOASLAM_CHECK_OPTION("RpeOptions", scale, std::isfinite(scale) && scale > 0);
+  DOASLAM_CHECK_OPTION("RpeOptions", scale, scale >= kMinScale && scale <= kMaxScale);
 }
 
 AteResult ComputeAte(const Trajectory& groundtruth, const Trajectory& estimate,

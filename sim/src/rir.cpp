@@ -157,7 +157,8 @@ void AccumulateImages(const LoopContext& ctx, const std::vector<AxisImage>& xs,
 }  // namespace
 
 void RirOptions::Validate() const {
-  DOASLAM_CHECK_OPTION("RirOptions", fs_hz, std::isfinite(fs_hz) && fs_hz > 0.0);
+  // the 8 ms windowed sinc needs at least 2 taps (ALGORITHMS.md §7.2)
+  DOASLAM_CHECK_OPTION("RirOptions", fs_hz, std::isfinite(fs_hz) && fs_hz >= 250.0);
   DOASLAM_CHECK_OPTION("RirOptions", num_samples, num_samples >= 0);
   DOASLAM_CHECK_OPTION("RirOptions", max_order, max_order >= -1);
   DOASLAM_CHECK_OPTION("RirOptions", min_order, min_order >= 0);
@@ -193,10 +194,6 @@ RirGenerator::RirGenerator(const ShoeboxRoom& room, const RirOptions& options)
   num_samples_ =
       options_.num_samples > 0 ? options_.num_samples : DefaultRirSamples(room_, options_.fs_hz);
   const int taps = options_.sinc_taps > 0 ? options_.sinc_taps : SincTaps(options_.fs_hz);
-  if (taps < 2) {
-    throw ConfigError("RirOptions::fs_hz = " + ::doaslam::detail::ValueToString(options_.fs_hz) +
-                      "; violated: fs_hz >= 250 (the 8 ms windowed sinc needs 2 taps)");
-  }
   sinc_ = std::make_shared<const detail::WindowedSincTable>(taps, options_.sinc_points_per_sample);
 }
 
@@ -213,6 +210,7 @@ Eigen::MatrixXf RirGenerator::Compute(const Eigen::Vector3d& source_m,
   CheckInsideRoom(room_, source_m, "source");
   for (Eigen::Index m = 0; m < mics_m.cols(); ++m) {
     CheckInsideRoom(room_, mics_m.col(m), "microphone " + std::to_string(m));
+    CheckSourceApart(source_m, mics_m.col(m), "microphone " + std::to_string(m));
   }
   // lengths in samples, x̃ = x/(c·Ts) (ALGORITHMS.md §7.2)
   const double cTs = room_.c_mps / options_.fs_hz;

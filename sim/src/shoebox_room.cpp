@@ -71,6 +71,15 @@ void CheckInsideRoom(const ShoeboxRoom& room, const Eigen::Vector3d& p_m, const 
   }
 }
 
+void CheckSourceApart(const Eigen::Vector3d& source_m, const Eigen::Vector3d& receiver_m,
+                      const std::string& what) {
+  if ((receiver_m - source_m).norm() < 1e-9) {
+    throw InputError("source = " + Point(source_m) + " m is at " + what + " = " +
+                     Point(receiver_m) +
+                     " m: the direct path's amplitude 1/(4 pi r) is infinite at r = 0");
+  }
+}
+
 std::array<double, 6> SabineBetaFromT60(const Eigen::Vector3d& size_m, double t60_s, double c_mps) {
   if (!(std::isfinite(t60_s) && t60_s > 0.0)) {
     throw InputError("t60_s = " + ::doaslam::detail::ValueToString(t60_s) +

@@ -198,6 +198,19 @@ TEST(Cli, EvalRejectsBadInputWithExit2) {
     EXPECT_TRUE(Contains(none.output, "empty.txt: no poses (expected 'timestamp tx ty tz qx qy qz qw' lines)"))
         << command << ": " << none.output;
   }
+  const std::string pair = gt.string() + " " + gt.string();
+  const std::pair<std::string, std::string> options[] = {
+      {"eval ate " + pair + " --offset nan", "--offset: expected a number, got 'nan'"},
+      {"eval rpe " + pair + " --offset inf", "--offset: expected a number, got 'inf'"},
+      {"eval ate " + pair + " --scale 1e308", "--scale: must be in [1e-06, 1e+06], got 1e308"},
+      {"eval rpe " + pair + " --delta 1.5 --delta-unit f",
+       "--delta 1.5: a spacing in frames (--delta-unit f) is a whole number >= 1"},
+      {"eval rpe " + pair + " --delta 0.5 --delta-unit f", "--delta 0.5: a spacing in frames"}};
+  for (const auto& [command, message] : options) {
+    const CliRun run = Doaslam(command);
+    EXPECT_EQ(run.exit_code, 2) << command;
+    EXPECT_TRUE(Contains(run.output, message)) << command << ": " << run.output;
+  }
 }
 
 TEST(Cli, EvalDoaReportsBothGatesAndRejectsBadFiles) {

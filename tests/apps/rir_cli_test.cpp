@@ -57,18 +57,32 @@ TEST(RirCli, BadInputNamesParameterWithExitCode2) {
   doaslam::testing::TempDir tmp;
   const std::string out = " -o " + (tmp.Path() / "rir.wav").string();
   const std::string base = "rir --room 6,5,3 --mics 3,3,1.2 ";
+  const CliRun room = Doaslam("rir --room -6,5,3 --mics 3,3,1.2 --source 1,2,1 --t60 0.3" + out);
+  EXPECT_EQ(room.exit_code, 2);
+  EXPECT_TRUE(Contains(room.output, "--room '-6,5,3': every side must be > 0 m")) << room.output;
   struct Case {
     std::string args;
     std::string expected;
   };
-  for (const Case& c : {Case{"--source 7,2,1 --t60 0.3", "source = (7, 2, 1) m is not strictly inside the room (6, 5, 3) m"},
-                        Case{"--source 1,2,1 --beta 0.5,0.5,1.2,0.5,0.5,0.5", "beta[2] (wall y=0) = 1.2; violated: 0 <= beta < 1"},
-                        Case{"--source 1,2,1 --t60 100000", "--t60 100000 s at --fs 16000 Hz is a response of 1.6e+09 samples"},
-                        Case{"--source 1,2,1 --t60 0.01", "t60_s = 0.01"},
-                        Case{"--source 1,2,1 --t60 0.3 --fs 0", "fs_hz"},
-                        Case{"--source 1,2,1 --t60 0.3 --mic-type figure8", "mic type 'figure8'"},
-                        Case{"--source nan,2,1 --t60 0.3", "not a finite number"},
-                        Case{"--source 1,2,1", "either --t60"}}) {
+  const Case cases[] = {
+      {"--source 7,2,1 --t60 0.3",
+       "source = (7, 2, 1) m is not strictly inside the room (6, 5, 3) m"},
+      {"--source 1,2,1 --beta 0.5,0.5,1.2,0.5,0.5,0.5",
+       "--beta '0.5,0.5,1.2,0.5,0.5,0.5': coefficient 3 (wall y=0) is 1.2; expected 0 <= beta < 1"},
+      {"--source 1,2,1 --t60 100000",
+       "--t60 100000 s at --fs 16000 Hz is a response of 1.6e+09 samples"},
+      {"--source 1,2,1 --t60 0.01", "t60_s = 0.01"},
+      {"--source 1,2,1 --t60 -1", "--t60: must be > 0, got -1"},
+      {"--source 1,2,1 --t60 0.3 --fs 0", "--fs: must be >= 250, got 0"},
+      {"--source 1,2,1 --t60 0.3 --c 0", "--c: must be > 0, got 0"},
+      {"--source 1,2,1 --t60 0.3 --samples -5", "--samples: must be >= 0, got -5"},
+      {"--source 1,2,1 --t60 0.3 --order -2", "--order: must be >= -1, got -2"},
+      {"--source 1,2,1 --t60 0.3 --threads -3", "--threads: must be >= 0, got -3"},
+      {"--source 3,3,1.2 --t60 0.3", "source = (3, 3, 1.2) m is at microphone 0 = (3, 3, 1.2) m"},
+      {"--source 1,2,1 --t60 0.3 --mic-type figure8", "mic type 'figure8'"},
+      {"--source nan,2,1 --t60 0.3", "not a finite number"},
+      {"--source 1,2,1", "either --t60"}};
+  for (const Case& c : cases) {
     const CliRun run = Doaslam(base + c.args + out);
     EXPECT_EQ(run.exit_code, 2) << c.args << "\n" << run.output;
     EXPECT_TRUE(Contains(run.output, c.expected)) << c.args << "\n" << run.output;

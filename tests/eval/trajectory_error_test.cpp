@@ -125,6 +125,24 @@ TEST(Ate, TooFewPairsAndDegenerateTrajectories) {
   EXPECT_TRUE(std::isfinite(r.translation_m.rmse));
 }
 
+// A scale outside [1e-6, 1e6] is refused (the alignment and the errors square the positions);
+// errors whose squares overflow are named by the statistics; a spacing in frames is a whole
+// number of them.
+TEST(TrajectoryError, ScaleRangeOverflowAndFractionalFrameSpacingAreRefused) {
+  const Trajectory gt = Wiggly(10, 0.03);
+  ExpectErrorContaining<ConfigError>([&] { ComputeAte(gt, gt, {.scale = 1e308}); },
+                                     {"AteOptions::scale = 1e+308"});
+  ExpectErrorContaining<ConfigError>([&] { ComputeRpe(gt, gt, {.delta = 0.06, .scale = 1e-7}); },
+                                     {"RpeOptions::scale = 1e-07"});
+  ExpectErrorContaining<InputError>([] { ComputeStatistics({1e200, 1.0}); },
+                                    {"the errors (largest 1e+200) overflow their sum of squares"});
+  ExpectErrorContaining<ConfigError>(
+      [&] { ComputeRpe(gt, gt, {.delta = 1.5, .delta_unit = DeltaUnit::kFrames}); },
+      {"RpeOptions::delta = 1.5"});
+  EXPECT_GT(ComputeRpe(gt, gt, {.delta = 2, .delta_unit = DeltaUnit::kFrames}).translation_m.count,
+            0u);
+}
+
 TEST(Statistics, HandComputedValues) {
   const ErrorStatistics s = ComputeStatistics({3.0, 1.0, 4.0, 2.0});
   EXPECT_DOUBLE_EQ(s.mean, 2.5);

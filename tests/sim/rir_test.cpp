@@ -328,10 +328,17 @@ TEST(Rir, BadInputNamesParameterAndValue) {
                                     {"source = (nan, 1, 1)", outside});
   ExpectErrorContaining<ConfigError>(
       [&] { ComputeRir(room, src, TwoMics(), {.fs_hz = 0.0}); },
-      {"RirOptions::fs_hz = 0", "violated: std::isfinite(fs_hz) && fs_hz > 0.0"});
+      {"RirOptions::fs_hz = 0", "violated: std::isfinite(fs_hz) && fs_hz >= 250.0"});
   ExpectErrorContaining<ConfigError>(
       [&] { ComputeRir(room, src, TwoMics(), {.fs_hz = nan}); },
-      {"RirOptions::fs_hz = nan", "violated: std::isfinite(fs_hz) && fs_hz > 0.0"});
+      {"RirOptions::fs_hz = nan", "violated: std::isfinite(fs_hz) && fs_hz >= 250.0"});
+  ExpectErrorContaining<ConfigError>(
+      [&] { ComputeRir(room, src, TwoMics(), {.fs_hz = 200.0}); },
+      {"RirOptions::fs_hz = 200", "violated: std::isfinite(fs_hz) && fs_hz >= 250.0"});
+  ExpectErrorContaining<InputError>(
+      [&] { ComputeRir(room, TwoMics().col(1), TwoMics()); },
+      {"source = (2.54, 1.8, 1.25) m is at microphone 1 = (2.54, 1.8, 1.25) m",
+       "1/(4 pi r) is infinite at r = 0"});
   ExpectErrorContaining<ConfigError>([&] { ComputeRir(room, src, TwoMics(), {.max_order = -2}); },
                                      {"RirOptions::max_order = -2", "violated: max_order >= -1"});
   ExpectErrorContaining<ConfigError>(

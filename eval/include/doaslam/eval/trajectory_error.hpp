@@ -18,6 +18,10 @@ enum class Alignment { kSe3, kSim3, kNone };
 std::string ToString(Alignment alignment);
 Alignment ParseAlignment(const std::string& text);  // "se3" | "sim3" | "none"
 
+/// The estimate's scale factors accepted (a monocular estimate's unknown scale lies far inside):
+/// beyond them the squares of the alignment and of the errors leave the range of a double.
+inline constexpr double kMinScale = 1e-6, kMaxScale = 1e6;
+
 struct AteOptions {
   dataset::AssociationOptions association;  // TUM greedy rule; offset added to estimate stamps
   Alignment alignment = Alignment::kSe3;     // evaluate_ate aligns rigidly
@@ -41,7 +45,7 @@ std::string ToString(DeltaUnit unit);
 DeltaUnit ParseDeltaUnit(const std::string& text);  // "s" | "f"
 
 struct RpeOptions {
-  double delta = 1.0;                   // pair spacing, in delta_unit
+  double delta = 1.0;                   // pair spacing, in delta_unit (whole frames)
   DeltaUnit delta_unit = DeltaUnit::kSeconds;
   double offset_s = 0.0;                // added to estimate stamps
   double scale = 1.0;                   // applied to estimate relative translations

@@ -18,7 +18,7 @@ class WindowedSincTable;
 }  // namespace detail
 
 struct RirOptions {
-  double fs_hz = 16000.0;             // sample rate, Hz, > 0
+  double fs_hz = 16000.0;             // sample rate, Hz, >= 250
   int num_samples = 0;                // RIR length; 0 = DefaultRirSamples (Sabine T60 · fs)
   int max_order = -1;                 // highest reflection order kept; -1 = every image that fits
   int min_order = 0;                  // lowest reflection order kept; 0 includes the direct path

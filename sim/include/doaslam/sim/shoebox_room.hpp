@@ -32,6 +32,11 @@ struct ShoeboxRoom {
 /// in the message (e.g. "source", "microphone 3").
 void CheckInsideRoom(const ShoeboxRoom& room, const Eigen::Vector3d& p_m, const std::string& what);
 
+/// Throws InputError when the source and a receiver (`what`, e.g. "microphone 3") are less than
+/// 1 nm apart: the direct path's amplitude 1/(4πr) is infinite at r = 0.
+void CheckSourceApart(const Eigen::Vector3d& source_m, const Eigen::Vector3d& receiver_m,
+                      const std::string& what);
+
 /// Uniform β on all walls from a T60 by inverting Sabine's formula (ALGORITHMS.md §7.1):
 /// α = 24·ln10·V / (c·S·T60), β = √(1 − α). Throws InputError for a non-positive or non-finite T60
 /// or when α > 1 (the room cannot be that dry).
