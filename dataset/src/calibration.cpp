@@ -34,7 +34,8 @@ PinholeCamera ReadCamera(const detail::YamlNode& node, double* depth_scale) {
   try {
     camera.Validate();
   } catch (const ConfigError& e) {
-    throw InputError(node.Where() + e.what());
+    // at the line of the key at fault
+    throw InputError((node.Has(e.Field()) ? node.Child(e.Field()) : node).Where() + e.what());
   }
   return camera;
 }

@@ -102,7 +102,7 @@ INSTANTIATE_TEST_SUITE_P(
                        {"calibration.yaml:4: camera.fx: expected a number, got 'abc'"}},
         BadCalibration{"negative_focal",
                        std::string(kCameraHead) + "  fx: -5\n  fy: 500\n  cx: 320\n  cy: 240\n",
-                       {"calibration.yaml:2", "PinholeCamera::fx = -5"}},
+                       {"calibration.yaml:4: camera.fx: PinholeCamera::fx = -5; violated: "}},
         BadCalibration{"short_distortion",
                        std::string(kCameraHead) +
                            "  fx: 5\n  fy: 5\n  cx: 3\n  cy: 2\n  distortion: [0, 0]\n",

@@ -287,7 +287,7 @@ TEST(Renderer, MaskRowsStayInPlaceForEveryReadBackWidth) {
       const cv::Mat has_id = frame.instance_ids == 7;
       ASSERT_GT(cv::countNonZero(shows_box), 100) << "x " << x_m << " m, z " << z_m << " m";
       EXPECT_EQ(cv::countNonZero(shows_box != has_id), 0) << "x " << x_m << " m, z " << z_m << " m";
-      EXPECT_EQ(cv::countNonZero(frame.instance_ids != 0 & frame.instance_ids != 7), 0);
+      EXPECT_EQ(cv::countNonZero((frame.instance_ids != 0) & (frame.instance_ids != 7)), 0);
       cv::Mat gray;
       cv::cvtColor(frame.bgr, gray, cv::COLOR_BGR2GRAY);
       EXPECT_EQ(cv::countNonZero((gray > 0) != shows_box), 0) << "the colour pass's rows";

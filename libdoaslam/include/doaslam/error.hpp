@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace doaslam {
 
@@ -20,10 +21,17 @@ class InputError : public Error {
   using Error::Error;
 };
 
-/// An options struct or configuration file whose values violate a constraint.
+/// An options struct or configuration file whose values violate a constraint. `Field()` names the
+/// member at fault when one does (DOASLAM_CHECK_OPTION sets it), so that a reader of a file can
+/// point at that key's line.
 class ConfigError : public Error {
  public:
-  using Error::Error;
+  explicit ConfigError(const std::string& message, std::string field = {})
+      : Error(message), field_(std::move(field)) {}
+  const std::string& Field() const { return field_; }
+
+ private:
+  std::string field_;
 };
 
 /// A file that cannot be opened, read, written or renamed.
@@ -59,7 +67,8 @@ std::string ValueToString(const T& value) {
   do {                                                                              \
     if (!(expr)) {                                                                  \
       throw ::doaslam::ConfigError(std::string(owner) + "::" #field " = " +         \
-                                   ::doaslam::detail::ValueToString(field) +        \
-                                   "; violated: " #expr);                           \
+                                       ::doaslam::detail::ValueToString(field) +    \
+                                       "; violated: " #expr,                        \
+                                   #field);                                         \
     }                                                                               \
   } while (false)
