@@ -3,8 +3,11 @@
 #include "doaslam/dataset/audio_io.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
+#include <sstream>
+#include <string>
 
 #include <sndfile.h>
 
@@ -21,6 +24,29 @@ struct SndfileCloser {
 };
 using SndfilePtr = std::unique_ptr<SNDFILE, SndfileCloser>;
 
+// libsndfile reads a file cut short up to its end and notes "data : <header's bytes> (should be
+// <bytes present>)" in its log: samples would be missing without a word.
+void RequireWholeDataChunk(SNDFILE* f, const std::filesystem::path& file, const SF_INFO& info) {
+  char log[8192] = {};
+  sf_command(f, SFC_GET_LOG_INFO, log, sizeof(log));
+  std::istringstream lines(log);
+  std::string line;
+  while (std::getline(lines, line)) {
+    long long declared = 0, present = 0;
+    if (std::sscanf(line.c_str(), "data : %lld (should be %lld)", &declared, &present) == 2 &&
+        present > 0 && declared > present) {
+      const double present_s = static_cast<double>(info.frames) / info.samplerate;
+      char text[160];
+      std::snprintf(text, sizeof(text),
+                    "' is truncated: its header announces %.3f s of audio (%lld bytes of samples), "
+                    "the file holds %.3f s (%lld bytes)",
+                    present_s * static_cast<double>(declared) / static_cast<double>(present),
+                    declared, present_s, present);
+      throw InputError("'" + file.string() + text);
+    }
+  }
+}
+
 SndfilePtr OpenForRead(const std::filesystem::path& file, SF_INFO* info) {
   *info = SF_INFO{};
   SndfilePtr f(sf_open(file.c_str(), SFM_READ, info));
@@ -28,6 +54,7 @@ SndfilePtr OpenForRead(const std::filesystem::path& file, SF_INFO* info) {
     throw IoError("cannot read sound file '" + file.string() + "': " + sf_strerror(nullptr));
   }
   if (info->frames <= 0) throw InputError("'" + file.string() + "' contains no audio samples");
+  RequireWholeDataChunk(f.get(), file, *info);
   return f;
 }
 

@@ -43,24 +43,48 @@ void RequireSize(const cv::Mat& image, const PinholeCamera& camera, const fs::pa
   }
 }
 
-// DOA ground truth that shares no instant with the recording can score no DOA estimate: the
-// estimates are made from the audio (METRICS.md pairs their frames with the ground truth's).
-void RequireDoaGroundTruthOverlapsAudio(const fs::path& dir, const std::vector<DoaLabel>& labels,
-                                        const AudioStamp& stamp, const WavInfo& header) {
-  if (labels.empty()) return;
-  const double audio_first_s = stamp.t_first_sample_s;
-  const double audio_last_s =
-      audio_first_s + static_cast<double>(header.frames - 1) / header.sample_rate_hz;
-  if (labels.back().t_s < audio_first_s || labels.front().t_s > audio_last_s) {
-    const auto span = [](double first_s, double last_s) {
-      char text[96];
-      std::snprintf(text, sizeof(text), "%.4f–%.4f s", first_s, last_s);
-      return std::string(text);
-    };
-    throw InputError((dir / "doa_groundtruth.txt").string() + ": its frames (" +
-                     span(labels.front().t_s, labels.back().t_s) + ") do not overlap audio.wav (" +
-                     span(audio_first_s, audio_last_s) +
-                     ", from audio.txt); expected timestamps of the same clock");
+// A time span of a sequence's file, and the file it comes from when that is not the subject.
+struct Span {
+  double first_s = 0.0, last_s = 0.0;
+  std::string from;
+};
+
+std::string ToString(const Span& span) {
+  char text[96];
+  std::snprintf(text, sizeof(text), "%.4f–%.4f s", span.first_s, span.last_s);
+  return std::string(text) + (span.from.empty() ? "" : ", from " + span.from);
+}
+
+// Files that share no instant were stamped on different clocks: the DOA ground truth could score
+// no estimate made from the audio (METRICS.md pairs their frames), audio outside the images gives
+// them no sound zone.
+void RequireOverlap(const std::string& subject, const Span& a, const std::string& other,
+                    const Span& b) {
+  if (a.last_s < b.first_s || a.first_s > b.last_s) {
+    throw InputError(subject + " (" + ToString(a) + ") do not overlap " + other + " (" +
+                     ToString(b) + "); expected timestamps of the same clock");
+  }
+}
+
+Span AudioSpan(const AudioStamp& stamp, const WavInfo& header) {
+  return {stamp.t_first_sample_s,
+          stamp.t_first_sample_s + static_cast<double>(header.frames - 1) / header.sample_rate_hz,
+          "audio.txt"};
+}
+
+// doa_groundtruth.txt's source_id is an object's id (FORMAT.md) when objects.yaml lists them
+void RequireKnownSources(const fs::path& dir, const std::vector<DoaLabel>& labels,
+                         const std::vector<ObjectInfo>& objects) {
+  std::set<int> ids;
+  for (const auto& object : objects) ids.insert(object.id);
+  for (const auto& label : labels) {
+    if (ids.count(label.source_id)) continue;
+    std::string known;
+    for (int id : ids) known += (known.empty() ? "" : ", ") + std::to_string(id);
+    throw InputError((dir / "doa_groundtruth.txt").string() + ": source_id " +
+                     std::to_string(label.source_id) + " (first at t = " +
+                     detail::FormatExact(label.t_s) + " s) is no object of objects.yaml (ids " +
+                     known + ")");
   }
 }
 
@@ -126,7 +150,14 @@ Sequence Sequence::Open(const fs::path& dir, const SequenceOptions& options) {
   }
 
   // ground truth
-  if (Exists(dir / "groundtruth.txt")) seq.groundtruth_ = ReadTumTrajectory(dir / "groundtruth.txt");
+  if (Exists(dir / "groundtruth.txt")) {
+    seq.groundtruth_ = ReadTumTrajectory(dir / "groundtruth.txt");
+    if (seq.groundtruth_->empty()) {
+      throw InputError((dir / "groundtruth.txt").string() +
+                       ": no poses (expected 'timestamp tx ty tz qx qy qz qw' lines; a sequence "
+                       "without ground truth has no groundtruth.txt)");
+    }
+  }
   if (Exists(dir / "doa_groundtruth.txt")) {
     seq.doa_groundtruth_ = ReadDoaGroundTruth(dir / "doa_groundtruth.txt");
   }
@@ -140,6 +171,7 @@ Sequence Sequence::Open(const fs::path& dir, const SequenceOptions& options) {
       }
       seq.object_trajectories_[object.id] = ReadTumTrajectory(file);
     }
+    if (seq.doa_groundtruth_) RequireKnownSources(dir, *seq.doa_groundtruth_, seq.objects_);
   }
 
   // audio header (samples are read on demand)
@@ -168,8 +200,15 @@ Sequence Sequence::Open(const fs::path& dir, const SequenceOptions& options) {
                        std::to_string(header.sample_rate_hz) + " Hz but the calibration says " +
                        std::to_string(cal.audio->sample_rate_hz) + " Hz");
     }
-    if (seq.doa_groundtruth_) {
-      RequireDoaGroundTruthOverlapsAudio(dir, *seq.doa_groundtruth_, *seq.audio_stamp_, header);
+    const Span audio = AudioSpan(*seq.audio_stamp_, header);
+    if (seq.doa_groundtruth_ && !seq.doa_groundtruth_->empty()) {
+      const auto& labels = *seq.doa_groundtruth_;
+      RequireOverlap((dir / "doa_groundtruth.txt").string() + ": its frames",
+                     {labels.front().t_s, labels.back().t_s, ""}, "audio.wav", audio);
+    }
+    if (!seq.rgb_.empty()) {
+      RequireOverlap(wav.string() + ": its samples", audio, "the images",
+                     {seq.rgb_.front().t_s, seq.rgb_.back().t_s, "rgb.txt"});
     }
   } else if (Exists(dir / "audio.txt")) {
     throw InputError("'" + (dir / "audio.txt").string() + "' exists but audio.wav does not");

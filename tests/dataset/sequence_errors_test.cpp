@@ -10,6 +10,7 @@
 
 #include "doaslam/dataset/audio_io.hpp"
 #include "doaslam/dataset/calibration.hpp"
+#include "doaslam/dataset/doa_groundtruth.hpp"
 #include "doaslam/dataset/sequence.hpp"
 #include "doaslam/error.hpp"
 #include "support/expect_error.hpp"
@@ -74,6 +75,47 @@ TEST_F(DamagedSequence, DoaGroundTruthOutsideTheAudio) {
   labels.front().t_s = 1000.08;
   WriteDoaGroundTruth(seq_ / "doa_groundtruth.txt", labels);
   EXPECT_NO_THROW(Sequence::Open(seq_));
+}
+
+// Audio an hour after the images (audio.txt of another clock) would give no image a sound zone.
+TEST_F(DamagedSequence, AudioOutsideTheImages) {
+  std::filesystem::remove(seq_ / "doa_groundtruth.txt");
+  WriteAudioStamp(seq_ / "audio.txt", {.t_first_sample_s = 4599.9875, .sample_rate_hz = 16000.0});
+  ExpectErrorContaining<InputError>(
+      [&] { Sequence::Open(seq_); },
+      {(seq_ / "audio.wav").string() +
+       ": its samples (4599.9875–4600.0874 s, from audio.txt) do not overlap the images "
+       "(1000.0000–1000.0667 s, from rgb.txt); expected timestamps of the same clock"});
+}
+
+// A WAV cut short: libsndfile would read the samples that are left, 0.05 s of the 0.1 s.
+TEST_F(DamagedSequence, TruncatedAudio) {
+  const auto wav = seq_ / "audio.wav";
+  const auto size = std::filesystem::file_size(wav);
+  const auto header = size - 1600 * 7 * 4;  // 1600 frames of 7 float samples
+  std::filesystem::resize_file(wav, header + 800 * 7 * 4);
+  ExpectErrorContaining<InputError>(
+      [&] { Sequence::Open(seq_); },
+      {"'" + wav.string() + "' is truncated: its header announces 0.100 s of audio (44800 bytes "
+       "of samples), the file holds 0.050 s (22400 bytes)"});
+  ExpectErrorContaining<InputError>([&] { ReadWav(wav); }, {"is truncated"});
+}
+
+// source_id is an object's id: 7 is none of objects.yaml's 1 and 2.
+TEST_F(DamagedSequence, DoaSourceThatIsNoObject) {
+  auto labels = ReadDoaGroundTruth(seq_ / "doa_groundtruth.txt");
+  labels[3].source_id = 7;
+  WriteDoaGroundTruth(seq_ / "doa_groundtruth.txt", labels);
+  ExpectErrorContaining<InputError>(
+      [&] { Sequence::Open(seq_); },
+      {(seq_ / "doa_groundtruth.txt").string() + ": source_id 7 (first at t = ",
+       " s) is no object of objects.yaml (ids 1, 2)"});
+}
+
+TEST_F(DamagedSequence, EmptyGroundTruth) {
+  std::ofstream(seq_ / "groundtruth.txt") << "# timestamp tx ty tz qx qy qz qw\n";
+  ExpectErrorContaining<InputError>([&] { Sequence::Open(seq_); },
+                                    {(seq_ / "groundtruth.txt").string() + ": no poses"});
 }
 
 TEST_F(DamagedSequence, ImageSizeDiffersFromCalibration) {
