@@ -10,6 +10,7 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
+#include "progress_bar.hpp"
 #include "doaslam/dataset/sequence.hpp"
 
 namespace doaslam::apps {
@@ -20,7 +21,27 @@ struct InfoArgs {
   std::string seq;
   std::string calibration;
   double max_diff_s = 0.02;
+  bool images = false;
 };
+
+// Decodes every image a run reads (colour, depth and instance mask of each associated pair)
+// through the sequence's loaders, which check each one's size; throws at the first bad one.
+void CheckImages(const dataset::Sequence& seq) {
+  const auto& frames = seq.Frames();
+  std::size_t masks = 0;
+  {
+    ProgressBar bar("info: images", frames.size());
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      seq.LoadRgb(k);
+      seq.LoadDepth_m(k);
+      masks += seq.LoadMaskNear(frames[k].rgb_t_s).empty() ? 0 : 1;
+      bar.Update(k + 1);
+    }
+  }
+  const auto& cam = seq.GetCalibration().camera;
+  std::cout << "images        " << frames.size() << " rgb/depth pairs and " << masks
+            << " masks decoded, all " << cam.width << "x" << cam.height << "\n";
+}
 
 void PrintSummary(const dataset::Sequence& seq, double max_diff_s) {
   std::ostream& out = std::cout;
@@ -56,6 +77,10 @@ void PrintSummary(const dataset::Sequence& seq, double max_diff_s) {
   out << "\ndepth frames  " << seq.DepthList().size() << "\n";
   out << "associated    " << seq.Frames().size() << " rgb/depth pairs (|dt| < " << Fmt("%g", max_diff_s)
       << " s, one-to-one)\n";
+  if (seq.Frames().empty()) {
+    std::cerr << "warning: no rgb/depth pair: run, leaderboard and bench need images (doa works "
+                 "on the audio alone)\n";
+  }
   if (seq.HasAudio()) {
     const auto& h = *seq.AudioHeader();
     out << "audio         " << h.channels << " channels at " << Fmt("%g", h.sample_rate_hz)
@@ -91,11 +116,16 @@ void RegisterInfoCommand(CLI::App& app) {
   cmd->add_option("--calibration", args->calibration, "calibration.yaml to use instead of the folder's");
   cmd->add_option("--max-diff", args->max_diff_s, "rgb/depth association window in seconds")
       ->check(Positive());
+  cmd->add_flag("--images", args->images,
+                "Also decode every image a run reads and check its size (the summary reads the "
+                "first of each list)");
   cmd->callback([args] {
     dataset::SequenceOptions options;
     options.association.max_difference_s = args->max_diff_s;
     if (!args->calibration.empty()) options.calibration = args->calibration;
-    PrintSummary(dataset::Sequence::Open(args->seq, options), args->max_diff_s);
+    const dataset::Sequence seq = dataset::Sequence::Open(args->seq, options);
+    PrintSummary(seq, args->max_diff_s);
+    if (args->images) CheckImages(seq);
   });
 }
 

@@ -97,6 +97,36 @@ TEST(Cli, InfoOnBadInputExitsWith2AndNamesTheProblem) {
   EXPECT_TRUE(Contains(bad.output, "groundtruth.txt:2: expected 8 numbers, got 7")) << bad.output;
 }
 
+// `info` reads the first image of each list; `info --images` decodes every image a run reads, so a
+// later one that is no PNG fails there rather than in the middle of a run.
+TEST(Cli, InfoImagesDecodesEveryImageARunReads) {
+  const CliRun slice = Doaslam("info " + kTumSlice.string() + " --images");
+  ASSERT_EQ(slice.exit_code, 0) << slice.output;
+  EXPECT_TRUE(
+      Contains(slice.output, "images        114 rgb/depth pairs and 0 masks decoded, all 640x480"))
+      << slice.output;
+
+  doaslam::testing::TempDir tmp;
+  doaslam::testing::WriteSynthetic(doaslam::testing::MakeSyntheticSequence(4, 2),
+                                   tmp.Path() / "seq");
+  const CliRun whole = Doaslam("info " + (tmp.Path() / "seq").string() + " --images");
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  EXPECT_TRUE(
+      Contains(whole.output, "images        4 rgb/depth pairs and 4 masks decoded, all 64x48"))
+      << whole.output;
+  const auto third = tmp.Path() / "seq" / "depth" / "1000.070667.png";
+  ASSERT_TRUE(std::filesystem::exists(third));
+  tmp.Write("seq/depth/1000.070667.png", "not a png");
+  EXPECT_EQ(Doaslam("info " + (tmp.Path() / "seq").string()).exit_code, 0) << "first images only";
+  const CliRun bad = Doaslam("info " + (tmp.Path() / "seq").string() + " --images");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(Contains(bad.output, "cannot read image '" + third.string() + "'")) << bad.output;
+
+  tmp.Write("seq/rgb.txt", "# timestamp filename\n");
+  const CliRun no_images = Doaslam("info " + (tmp.Path() / "seq").string());
+  EXPECT_TRUE(Contains(no_images.output, "warning: no rgb/depth pair")) << no_images.output;
+}
+
 // Every position of the TUM ground truth moved 1 cm along x (orientations kept). Without alignment
 // each of the 497 pairs is exactly 1 cm apart: rmse, mean, median, min and max 0.010000 m, std 0.
 // The default SE(3) alignment takes a constant offset out (ATE 0), and the motions between poses
