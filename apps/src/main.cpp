@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) doaslam authors
-// The doaslam command line. Exit codes: 0 ok, 1 runtime failure, 2 bad usage or bad input.
+// The doaslam command line. Exit codes: 0 ok, 1 runtime failure, 2 bad usage, bad input or a file
+// that cannot be read or written.
 #include <cstdio>
 #include <exception>
 #include <iostream>
