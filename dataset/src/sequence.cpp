@@ -84,7 +84,7 @@ void RequireKnownSources(const fs::path& dir, const std::vector<DoaLabel>& label
     throw InputError((dir / "doa_groundtruth.txt").string() + ": source_id " +
                      std::to_string(label.source_id) + " (first at t = " +
                      detail::FormatExact(label.t_s) + " s) is no object of objects.yaml (ids " +
-                     known + ")");
+                     (known.empty() ? "none" : known) + ")");
   }
 }
 
