@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "doaslam/dataset/text_file.hpp"
 #include "doaslam/error.hpp"
 #include "progress_bar.hpp"
 
@@ -78,14 +79,8 @@ void CreateOutputFolder(const std::filesystem::path& dir, const std::string& opt
 void RequireOutputFiles(const std::vector<std::pair<std::string, std::string>>& outputs) {
   for (const auto& [option, path] : outputs) {
     if (path.empty()) continue;
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) {
-      throw InputError(option + " " + path + ": is a folder; expected the path of a file to write");
-    }
-    const auto parent = std::filesystem::absolute(path).parent_path();
-    if (!std::filesystem::is_directory(parent, ec)) {
-      throw InputError(option + " " + path + ": the folder '" + parent.string() +
-                       "' does not exist");
+    if (const auto why = dataset::UnwritableFileReason(path)) {
+      throw InputError(option + " " + path + ": " + *why);
     }
   }
 }

@@ -38,7 +38,7 @@ void RequireOneSubcommand(CLI::App& app);
 void CreateOutputFolder(const std::filesystem::path& dir, const std::string& option);
 
 /// Throws InputError "<option> PATH: ..." for the first output file (option, path; empty paths are
-/// skipped) that could not be written: its folder does not exist, or PATH is a folder. Commands
+/// skipped) that could not be written (dataset::UnwritableFileReason). Commands
 /// call it before anything is computed, so that one bad output path loses no other output.
 void RequireOutputFiles(const std::vector<std::pair<std::string, std::string>>& outputs);
 

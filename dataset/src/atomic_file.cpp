@@ -4,28 +4,35 @@
 
 #include <fstream>
 
+#include "doaslam/dataset/text_file.hpp"
 #include "doaslam/error.hpp"
 
-namespace doaslam::dataset::detail {
+namespace doaslam::dataset {
 
-void RequireParentDir(const std::filesystem::path& file) {
-  const auto parent = std::filesystem::absolute(file).parent_path();
+std::optional<std::string> UnwritableFileReason(const std::filesystem::path& file) {
   std::error_code ec;
+  const auto parent = std::filesystem::absolute(file).parent_path();
   if (!std::filesystem::is_directory(parent, ec)) {
-    throw IoError("cannot write '" + file.string() + "': the folder '" + parent.string() +
-                  "' does not exist");
+    return "the folder '" + parent.string() + "' does not exist";
+  }
+  if (std::filesystem::is_directory(file, ec)) return "it is a folder, not a file";
+  return std::nullopt;
+}
+
+namespace detail {
+
+void RequireWritableFile(const std::filesystem::path& file) {
+  if (const auto why = UnwritableFileReason(file)) {
+    throw IoError("cannot write '" + file.string() + "': " + *why);
   }
 }
 
 void WriteAtomically(const std::filesystem::path& file,
                      const std::function<void(const std::filesystem::path& tmp)>& write) {
-  RequireParentDir(file);
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) {
-    throw IoError("cannot write '" + file.string() + "': it is a folder; expected a file path");
-  }
+  RequireWritableFile(file);
   auto tmp = file;
   tmp += ".tmp";
+  std::error_code ec;
   try {
     write(tmp);
   } catch (...) {
@@ -49,4 +56,5 @@ void WriteFileAtomic(const std::filesystem::path& file, std::string_view content
   });
 }
 
-}  // namespace doaslam::dataset::detail
+}  // namespace detail
+}  // namespace doaslam::dataset

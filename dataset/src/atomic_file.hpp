@@ -17,7 +17,7 @@ void WriteAtomically(const std::filesystem::path& file,
 /// WriteAtomically with `content` as the file's bytes.
 void WriteFileAtomic(const std::filesystem::path& file, std::string_view content);
 
-/// Throws IoError unless the parent folder of `file` exists.
-void RequireParentDir(const std::filesystem::path& file);
+/// Throws IoError "cannot write '<file>': <UnwritableFileReason>" when there is one.
+void RequireWritableFile(const std::filesystem::path& file);
 
 }  // namespace doaslam::dataset::detail

@@ -83,7 +83,7 @@ std::vector<unsigned char> EncodePng(const cv::Mat& image) {
 }
 
 void WritePng(const std::filesystem::path& file, const cv::Mat& image) {
-  detail::RequireParentDir(file);
+  detail::RequireWritableFile(file);
   const std::vector<unsigned char> bytes = EncodePng(image);
   detail::WriteFileAtomic(file, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }

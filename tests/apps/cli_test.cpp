@@ -370,8 +370,7 @@ TEST(Cli, OutputFilesThatCannotBeWrittenAreRefusedFirst) {
   const std::string slice = kTumSlice.string(), traj = (tmp.Path() / "t.txt").string();
   const std::string in_missing =
       ": the folder '" + missing.parent_path().string() + "' does not exist";
-  const std::string is_folder =
-      folder.string() + ": is a folder; expected the path of a file to write";
+  const std::string is_folder = folder.string() + ": it is a folder, not a file";
   const std::pair<std::string, std::string> refused[] = {
       {"run " + slice + " --method vo -o " + traj + " --stats " + missing.string(),
        "--stats " + missing.string() + in_missing},

@@ -113,7 +113,8 @@ TEST(WriteTextFile, AFolderAtThePathIsNamed) {
   TempDir tmp;
   std::filesystem::create_directories(tmp.Path() / "out.txt");
   ExpectErrorContaining<IoError>([&] { WriteTextFile(tmp.Path() / "out.txt", "x\n"); },
-                                 {(tmp.Path() / "out.txt").string(), "it is a folder"});
+                                 {"cannot write '" + (tmp.Path() / "out.txt").string() +
+                                  "': it is a folder, not a file"});
   EXPECT_TRUE(std::filesystem::is_empty(tmp.Path() / "out.txt"));
   EXPECT_FALSE(std::filesystem::exists(tmp.Path() / "out.txt.tmp"));
 }
