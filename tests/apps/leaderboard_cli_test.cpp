@@ -177,13 +177,13 @@ TEST(LeaderboardCli, BadInputExitsWith2) {
 // An image that cannot be read stops the leaderboard (it is no result of a method): the report
 // folder the call made is gone with it, and one that existed keeps no folder of the failed run.
 TEST(LeaderboardCli, AnUnreadableImageLeavesNoReportFolder) {
+  namespace fs = std::filesystem;
   doaslam::testing::TempDir tmp;
   const auto seq = tmp.Path() / "garbled";
-  std::filesystem::create_directories(seq / "rgb");
+  fs::create_directories(seq / "rgb");
   for (const char* name : {"rgb.txt", "depth.txt", "groundtruth.txt"}) {
-    std::filesystem::copy_file(kTumSlice / name, seq / name);
+    fs::copy_file(kTumSlice / name, seq / name);
   }
-  namespace fs = std::filesystem;
   fs::create_directory_symlink(fs::absolute(kTumSlice / "depth"), seq / "depth");
   for (const auto& e : fs::directory_iterator(kTumSlice / "rgb")) {
     fs::create_symlink(fs::absolute(e.path()), seq / "rgb" / e.path().filename());
@@ -196,7 +196,7 @@ TEST(LeaderboardCli, AnUnreadableImageLeavesNoReportFolder) {
   }
   std::istringstream(line) >> t >> image;
   const auto garbled = seq / image;
-  std::filesystem::remove(garbled);
+  fs::remove(garbled);
   std::ofstream(garbled) << "not a png";
   const std::string message = "cannot read image '" + garbled.string() + "'";
 
@@ -204,13 +204,13 @@ TEST(LeaderboardCli, AnUnreadableImageLeavesNoReportFolder) {
   const CliRun fresh = Doaslam(leaderboard + (tmp.Path() / "r").string());
   EXPECT_EQ(fresh.exit_code, 2);
   EXPECT_NE(fresh.output.find(message), std::string::npos) << fresh.output;
-  EXPECT_FALSE(std::filesystem::exists(tmp.Path() / "r"));
+  EXPECT_FALSE(fs::exists(tmp.Path() / "r"));
 
-  std::filesystem::create_directories(tmp.Path() / "old");
+  fs::create_directories(tmp.Path() / "old");
   const CliRun existing = Doaslam(leaderboard + (tmp.Path() / "old").string());
   EXPECT_EQ(existing.exit_code, 2);
   EXPECT_NE(existing.output.find(message), std::string::npos) << existing.output;
-  EXPECT_FALSE(std::filesystem::exists(tmp.Path() / "old" / "runs" / "garbled" / "vo"));
+  EXPECT_FALSE(fs::exists(tmp.Path() / "old" / "runs" / "garbled" / "vo"));
 }
 
 }  // namespace
