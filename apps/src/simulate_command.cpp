@@ -2,8 +2,10 @@
 // Copyright (c) doaslam authors
 // `doaslam simulate SCENARIO.yaml|BUILTIN -o SEQ`: render a scenario into a complete sequence.
 #include <algorithm>
+#include <charconv>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -96,7 +98,19 @@ void RegisterSimulateCommand(CLI::App& app) {
       "simulate", "Render a scenario (file or built-in) into a complete doaslam sequence");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file or built-in name (see --list)");
   cmd->add_option("-o,--output", args->output, "Output sequence folder");
-  cmd->add_option("--seed", args->seed, "Random seed (overrides the scenario's)");
+  // checked as text: CLI11 would clamp a number past the range of a long long
+  cmd->add_option("--seed", args->seed, "Random seed (overrides the scenario's)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            long long value = 0;
+            const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+            if (ec != std::errc() || end != text.data() + text.size() || value < 0) {
+              return "expected a whole number from 0 to " +
+                     std::to_string(std::numeric_limits<long long>::max()) + ", got " + text;
+            }
+            return {};
+          },
+          "SEED"));
   cmd->add_option("--duration", args->duration_s, "Duration in seconds (overrides the scenario's)");
   cmd->add_option("--width", args->width, "Image width in pixels")->check(CLI::Range(16, 4096));
   cmd->add_option("--height", args->height, "Image height in pixels")->check(CLI::Range(16, 4096));

@@ -90,7 +90,7 @@ RoomSpec ReadRoom(const YamlNode& node, const std::filesystem::path& base_dir) {
     room.absorption = alpha;
     room.t60_s.reset();
   } else if (node.Has("t60_s")) {
-    room.t60_s = Positive(node.Child("t60_s"));
+    room.t60_s = detail::PositiveAtMost(node.Child("t60_s"), detail::kMaxT60_s, "s");
   }
   return room;
 }
@@ -194,7 +194,12 @@ RobotSpec ReadRobot(const YamlNode& node, const std::filesystem::path& base_dir,
 RigSpec ReadRig(const YamlNode& node, const RoomSpec& room) {
   node.RequireMap({"size_m", "camera_height_m", "camera_pitch_deg", "T_cam_array", "motion"});
   RigSpec rig;
-  if (node.Has("size_m")) rig.size_m = Vec3(node.Child("size_m"));
+  if (node.Has("size_m")) {
+    rig.size_m = Vec3(node.Child("size_m"));
+    if (!(rig.size_m.minCoeff() > 0.0)) {
+      throw InputError(node.Child("size_m").Where() + "every side must be > 0 m");
+    }
+  }
   if (node.Has("camera_height_m")) rig.camera_height_m = Positive(node.Child("camera_height_m"));
   if (node.Has("camera_pitch_deg")) {
     const auto pitch = node.Child("camera_pitch_deg");
@@ -241,7 +246,9 @@ Scenario ParseScenario(const std::string& text, const std::string& source_name,
   s.source_name = source_name;
   s.name =
       root.Has("name") ? root.String("name") : std::filesystem::path(source_name).stem().string();
-  if (root.Has("duration_s")) s.duration_s = Positive(root.Child("duration_s"));
+  if (root.Has("duration_s")) {
+    s.duration_s = detail::PositiveAtMost(root.Child("duration_s"), detail::kMaxDuration_s, "s");
+  }
   if (root.Has("seed")) {
     const auto seed = root.Child("seed");
     const long long v = seed.Integer();
@@ -259,12 +266,28 @@ Scenario ParseScenario(const std::string& text, const std::string& source_name,
   }
   if (root.Has("robots")) {
     const auto items = root.Child("robots").Items();
+    if (items.size() > detail::kMaxRobots) {
+      throw InputError(root.Child("robots").Where() + std::to_string(items.size()) +
+                       " robots; at most " + std::to_string(detail::kMaxRobots));
+    }
     for (std::size_t i = 0; i < items.size(); ++i) {
       s.robots.push_back(ReadRobot(items[i], base_dir, s.room, static_cast<int>(i)));
     }
   }
   s.rig = ReadRig(root.Child("rig"), s.room);
-  if (root.Has("camera")) s.camera = detail::ReadCameraSpec(root.Child("camera"));
+  if (root.Has("camera")) {
+    const auto camera = root.Child("camera");
+    s.camera = detail::ReadCameraSpec(camera);
+    // 16-bit depth images: the farthest point of the room must fit, at 1 cm steps or finer
+    const double far_m = s.room.size_m.norm(), largest = 65535.0 / far_m;
+    if (!(s.camera.depth_scale >= 100.0 && s.camera.depth_scale <= largest)) {
+      throw InputError((camera.Has("depth_scale") ? camera.Child("depth_scale") : camera).Where() +
+                       "depth_scale " + detail::FormatExact(s.camera.depth_scale) +
+                       " must lie in [100, " + std::to_string(static_cast<int>(largest)) +
+                       "] units per metre: 16-bit depth has to hold the room's " +
+                       std::to_string(far_m).substr(0, 4) + " m diagonal");
+    }
+  }
   if (root.Has("audio")) s.audio = ReadAudio(root.Child("audio"));
   try {
     ValidateScenario(s);

@@ -99,8 +99,10 @@ void CheckClutterInside(const ClutterSpec& c, const RoomSpec& room, const std::s
 
 void ValidateScenario(const Scenario& s) {
   const std::string what = "scenario '" + s.name + "': ";
-  if (!(std::isfinite(s.duration_s) && s.duration_s > 0.0)) {
-    throw InputError(what + "duration_s = " + Num(s.duration_s) + " must be positive");
+  if (!(std::isfinite(s.duration_s) && s.duration_s > 0.0 &&
+        s.duration_s <= detail::kMaxDuration_s)) {
+    throw InputError(what + "duration_s = " + Num(s.duration_s) + " must lie in (0, " +
+                     Num(detail::kMaxDuration_s) + "] s");
   }
   const CameraSpec& c = s.camera;
   if (c.width < 16 || c.width > 4096 || c.height < 16 || c.height > 4096) {
@@ -128,7 +130,10 @@ void ValidateScenario(const Scenario& s) {
     detail::CheckBodyInside(robot.motion, robot.size_m, s.room, robot.motion.where);
   }
   detail::CheckBodyInside(s.rig.motion, s.rig.size_m, s.room, s.rig.motion.where);
-  if (s.robots.size() > 65535) throw InputError(what + "at most 65535 robots");
+  if (s.robots.size() > detail::kMaxRobots) {
+    throw InputError(what + std::to_string(s.robots.size()) + " robots; at most " +
+                     std::to_string(detail::kMaxRobots));
+  }
 }
 
 }  // namespace doaslam::dataset

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
+#include <string>
 
 #include "doaslam/error.hpp"
 
@@ -70,11 +72,29 @@ namespace detail {
 
 namespace {
 
+}  // namespace
+
+double PositiveAtMost(const YamlNode& node, double max, const char* unit) {
+  const double v = node.Double();
+  if (!(v > 0.0 && v <= max)) {
+    std::ostringstream os;
+    os << "expected a positive number of at most " << max << " " << unit;
+    throw InputError(node.Where() + os.str());
+  }
+  return v;
+}
+
+namespace {
+
 double PositiveAt(const YamlNode& node, std::string_view key) {
   const auto child = node.Child(key);
   const double v = child.Double();
   if (!(v > 0.0)) throw InputError(child.Where() + "expected a positive number");
   return v;
+}
+
+double SpeedAt(const YamlNode& node, std::string_view key) {
+  return PositiveAtMost(node.Child(key), kMaxSpeed_mps, "m/s");
 }
 
 Eigen::Vector2d Point(const YamlNode& node) {
@@ -93,6 +113,20 @@ std::vector<Waypoint> ReadWaypoints(const YamlNode& node) {
     if (v.size() == 4) w.yaw_deg = v[3];
     if (!waypoints.empty() && !(w.t_s > waypoints.back().t_s)) {
       throw InputError(item.Where() + "waypoint times must strictly increase");
+    }
+    if (!(std::abs(w.t_s) <= kMaxDuration_s)) {
+      throw InputError(item.Where() + "waypoint time " + std::to_string(w.t_s) +
+                       " s must lie within " + std::to_string(static_cast<int>(kMaxDuration_s)) +
+                       " s of the start");
+    }
+    if (!waypoints.empty()) {
+      const Waypoint& last = waypoints.back();
+      const double speed_mps = (w.xy_m - last.xy_m).norm() / (w.t_s - last.t_s);
+      if (speed_mps > kMaxSpeed_mps) {
+        throw InputError(item.Where() + "reaching this waypoint takes " +
+                         std::to_string(speed_mps) + " m/s; at most " +
+                         std::to_string(static_cast<int>(kMaxSpeed_mps)) + " m/s");
+      }
     }
     if (!waypoints.empty() && w.yaw_deg.has_value() != waypoints.front().yaw_deg.has_value()) {
       throw InputError(item.Where() + "give a yaw for every waypoint or for none");
@@ -140,8 +174,15 @@ MotionSpec ReadMotion(const YamlNode& node) {
       m.waypoints.push_back({.xy_m = xy});
     }
     if (m.waypoints.size() < 2) throw InputError(p.Where() + "a path needs at least two points");
-    m.speed_mps = PositiveAt(p, "speed_mps");
-    if (p.Has("start_s")) m.start_s = p.Double("start_s");
+    m.speed_mps = SpeedAt(p, "speed_mps");
+    if (p.Has("start_s")) {
+      const auto start = p.Child("start_s");
+      m.start_s = start.Double();
+      if (!(std::abs(m.start_s) <= kMaxDuration_s)) {
+        throw InputError(start.Where() + "must lie within " +
+                         std::to_string(static_cast<int>(kMaxDuration_s)) + " s of the start");
+      }
+    }
     if (p.Has("loop")) m.loop = p.Child("loop").Bool();
   } else {
     const auto r = node.Child("random_walk");
@@ -149,7 +190,7 @@ MotionSpec ReadMotion(const YamlNode& node) {
     m.kind = MotionKind::kRandomWalk;
     m.waypoints = {{.xy_m = Point(r.Child("start_m")),
                     .yaw_deg = r.Has("yaw_deg") ? r.Double("yaw_deg") : 0.0}};
-    if (r.Has("speed_mps")) m.speed_mps = PositiveAt(r, "speed_mps");
+    if (r.Has("speed_mps")) m.speed_mps = SpeedAt(r, "speed_mps");
     if (r.Has("turn_std_deg")) m.turn_std_deg = PositiveAt(r, "turn_std_deg");
     if (r.Has("clearance_m")) m.clearance_m = PositiveAt(r, "clearance_m");
     if (r.Has("seed")) {
@@ -204,7 +245,7 @@ CameraSpec ReadCameraSpec(const YamlNode& node) {
     }
   }
   if (node.Has("rate_hz")) {
-    c.rate_hz = PositiveAt(node, "rate_hz");
+    c.rate_hz = PositiveAtMost(node.Child("rate_hz"), 1000.0, "Hz");
     if (c.rate_hz > 1000.0) throw InputError(node.Child("rate_hz").Where() + "at most 1000 Hz");
   }
   if (node.Has("depth_scale")) c.depth_scale = PositiveAt(node, "depth_scale");

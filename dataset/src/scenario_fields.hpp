@@ -10,6 +10,17 @@
 
 namespace doaslam::dataset::detail {
 
+// Bounds of what the simulator is built for: indoor robots and observers move at walking pace or
+// a little faster, a sequence lasts at most an hour, and the renderer's scenes of more than 192
+// robots fail inside MuJoCo 2.2.2 (mjr_makeContext; not resolved), so the count stops well short.
+inline constexpr double kMaxSpeed_mps = 10.0;
+inline constexpr double kMaxDuration_s = 3600.0;
+inline constexpr std::size_t kMaxRobots = 100;
+inline constexpr double kMaxT60_s = 10.0;
+
+/// The number at `node`, which must lie in (0, max]; `unit` ends the message ("m/s").
+double PositiveAtMost(const YamlNode& node, double max, const char* unit);
+
 /// `motion:` with exactly one of static, waypoints, path, random_walk (and optional corner_s).
 MotionSpec ReadMotion(const YamlNode& node);
 

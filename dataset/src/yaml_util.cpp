@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <string>
 
 #include "doaslam/error.hpp"
@@ -25,15 +26,29 @@ std::string YamlNode::Where() const {
 }
 
 void YamlNode::RequireMap(std::initializer_list<std::string_view> allowed) const {
+  if (context.empty() && (!node.IsDefined() || node.IsNull())) {
+    throw InputError(file.string() + ": the file is empty; expected a mapping of keys to values");
+  }
   if (!node.IsMap()) {
     throw InputError(Where() + "expected a mapping of keys to values");
   }
+  // yaml-cpp keeps the first of two equal keys without a word
+  std::set<std::string> seen;
   for (const auto& kv : node) {
+    const std::string where = detail::Where(file, kv.first.Mark().line + 1);
+    if (!kv.first.IsScalar()) {
+      throw InputError(where + "a key" + (context.empty() ? "" : " in " + context) +
+                       " must be a plain name, not a list or mapping");
+    }
     const std::string key = kv.first.Scalar();
+    if (!seen.insert(key).second) {
+      throw InputError(where + "key '" + key + "'" + (context.empty() ? "" : " in " + context) +
+                       " is given twice");
+    }
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string known;
       for (auto k : allowed) known += (known.empty() ? "" : ", ") + std::string(k);
-      throw InputError(detail::Where(file, kv.first.Mark().line + 1) + "unknown key '" + key +
+      throw InputError(where + "unknown key '" + key +
                        "'" + (context.empty() ? "" : " in " + context) + " (known: " + known + ")");
     }
   }

@@ -9,6 +9,7 @@
 #include <thread>
 #include <numbers>
 
+#include "doaslam/error.hpp"
 #include "doaslam/sim/array_synthesis.hpp"
 #include "doaslam/sim/diffuse_noise.hpp"
 #include "doaslam/sim/robot_noise.hpp"
@@ -44,7 +45,12 @@ ShoeboxRoom ScenarioRoom(const dataset::Scenario& s) {
           std::sqrt(1.0 - (*s.room.absorption)[static_cast<std::size_t>(w)]);
     }
   } else {
-    room.beta = SabineBetaFromT60(room.size_m, s.room.t60_s.value_or(0.4), room.c_mps);
+    try {
+      room.beta = SabineBetaFromT60(room.size_m, s.room.t60_s.value_or(0.4), room.c_mps);
+    } catch (const InputError& e) {
+      // the scenario's file (or built-in name) and key; its line went with the reader
+      throw InputError(s.source_name + ": room.t60_s: " + e.what());
+    }
   }
   return room;
 }

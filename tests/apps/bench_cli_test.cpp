@@ -162,7 +162,7 @@ TEST(BenchCli, DurationOnlyShortensAScenario) {
   const CliRun zero = Doaslam("bench --scenario mo1 --duration 0");
   EXPECT_EQ(zero.exit_code, 2);
   EXPECT_TRUE(Contains(zero.output, "--duration 0")) << zero.output;
-  EXPECT_TRUE(Contains(zero.output, "duration_s = 0 must be positive")) << zero.output;
+  EXPECT_TRUE(Contains(zero.output, "duration_s = 0 must lie in (0, 3600] s")) << zero.output;
 }
 
 }  // namespace

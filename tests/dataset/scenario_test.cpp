@@ -198,6 +198,48 @@ TEST(Scenario, MotionNeedsExactlyOneKind) {
       {"bad.yaml:14", "strictly increase"});
 }
 
+// What the simulator is not built for is refused at the key's line: a supersonic robot, a
+// sequence of years, a depth scale 16-bit images cannot hold, a rig of no size, more robots than
+// the renderer takes; and what yaml-cpp passes without a word: a key given twice, an empty file.
+TEST(Scenario, ValuesBeyondTheSimulatorsRangeAreErrors) {
+  const auto expect_bad = [](const std::string& from, const std::string& to,
+                             std::vector<std::string> parts) {
+    ExpectErrorContaining<InputError>([&] { ParseScenario(Edited(from, to), "bad.yaml", {}); },
+                                      parts);
+  };
+  expect_bad("speed_mps: 0.5", "speed_mps: 1e6",
+             {"bad.yaml:15", "robots[1].motion.path.speed_mps",
+              "expected a positive number of at most 10 m/s"});
+  expect_bad("[[0, 2, 2], [2, 3, 2]]", "[[0, 2, 2], [0.01, 3, 2]]",
+             {"bad.yaml:14", "reaching this waypoint takes 100.000000 m/s; at most 10 m/s"});
+  expect_bad("speed_mps: 0.5", "speed_mps: 0.5, start_s: -1e300",
+             {"bad.yaml:15", "start_s: must lie within 3600 s of the start"});
+  expect_bad("duration_s: 2", "duration_s: 1e8",
+             {"bad.yaml:2", "duration_s: expected a positive number of at most 3600 s"});
+  expect_bad("t60_s: 0.3", "t60_s: 1e6",
+             {"bad.yaml:6", "room.t60_s: expected a positive number of at most 10 s"});
+  expect_bad("rate_hz: 10", "rate_hz: 1e9",
+             {"bad.yaml:20", "camera.rate_hz: expected a positive number of at most 1000 Hz"});
+  expect_bad("rate_hz: 10}", "rate_hz: 10, depth_scale: 20000}",
+             {"bad.yaml:20", "camera.depth_scale: depth_scale 20000 must lie in [100, 7832]",
+              "8.36 m diagonal"});
+  expect_bad("  camera_pitch_deg: 5", "  camera_pitch_deg: 5\n  size_m: [0, 0.3, 0.3]",
+             {"bad.yaml:19", "rig.size_m: every side must be > 0 m"});
+  expect_bad("seed: 7", "seed: 7\nduration_s: 3",
+             {"bad.yaml:4", "key 'duration_s' is given twice"});
+  expect_bad("  t60_s: 0.3", "  t60_s: 0.3\n  size_m: [7, 5, 3]",
+             {"bad.yaml:7", "key 'size_m' in room is given twice"});
+  std::string many = "robots:\n";
+  for (int i = 0; i < 101; ++i) many += "  - {motion: {static: {position_m: [3, 3]}}}\n";
+  ExpectErrorContaining<InputError>(
+      [&] {
+        ParseScenario(many + "rig: {motion: {static: {position_m: [1, 1]}}}\n", "x.yaml", {});
+      },
+      {"x.yaml:2: robots: 101 robots; at most 100"});
+  ExpectErrorContaining<InputError>([] { ParseScenario("# only a comment\n", "x.yaml", {}); },
+                                    {"x.yaml: the file is empty"});
+}
+
 TEST(Scenario, EveryBuiltinParses) {
   for (const auto& name : BuiltinScenarioNames()) {
     SCOPED_TRACE(name);

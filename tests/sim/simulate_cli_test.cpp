@@ -85,6 +85,14 @@ TEST(SimulateCli, BadInputExitsWith2AndWritesNothing) {
   EXPECT_TRUE(
       Contains(run.output, file.string() + ":4: unknown key 'speed_mp' in robots[0].motion.path"))
       << run.output;
+  // a T60 shorter than the room's walls can absorb is found when the walls are set, and named
+  // with the file and key
+  const fs::path dry = dir.Write("dry.yaml", std::string(kScenario) + "room: {t60_s: 0.001}\n");
+  run = Doaslam("simulate " + dry.string() + " -o " + out.string());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(Contains(run.output, dry.string() + ": room.t60_s: t60_s = 0.001 is impossible for "
+                                   "a (6, 5, 3) m room"))
+      << run.output;
   const fs::path missing = dir.Path() / "missing.yaml";
   run = Doaslam("simulate " + missing.string() + " -o " + out.string());
   EXPECT_EQ(run.exit_code, 2);
@@ -94,14 +102,20 @@ TEST(SimulateCli, BadInputExitsWith2AndWritesNothing) {
   EXPECT_TRUE(Contains(run.output, "unknown built-in scenario 'sp9' (known: sp1,")) << run.output;
   run = Doaslam("simulate sp1 -o " + out.string() + " --duration -1");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_TRUE(Contains(run.output, "scenario 'sp1': duration_s = -1 must be positive (after the "
-                                   "command-line overrides duration_s=-1.000000)"))
+  EXPECT_TRUE(Contains(run.output, "scenario 'sp1': duration_s = -1 must lie in (0, 3600] s "
+                                   "(after the command-line overrides duration_s=-1.000000)"))
+      << run.output;
+  run = Doaslam("simulate sp1 -o " + out.string() + " --seed 99999999999999999999");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(Contains(run.output, "--seed: expected a whole number from 0 to "
+                                   "9223372036854775807, got 99999999999999999999"))
       << run.output;
   run = Doaslam("simulate sp1 -o " + out.string() + " --width 64");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_TRUE(Contains(run.output, "simulate: give --width and --height together")) << run.output;
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir.Path()), fs::directory_iterator()), 1);
+  // bad.yaml and dry.yaml, nothing else
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.Path()), fs::directory_iterator()), 2);
 }
 
 }  // namespace
