@@ -70,10 +70,6 @@ std::string ToString(SoundProfile profile) {
 
 namespace detail {
 
-namespace {
-
-}  // namespace
-
 double PositiveAtMost(const YamlNode& node, double max, const char* unit) {
   const double v = node.Double();
   if (!(v > 0.0 && v <= max)) {
@@ -245,7 +241,7 @@ CameraSpec ReadCameraSpec(const YamlNode& node) {
     }
   }
   if (node.Has("rate_hz")) {
-    c.rate_hz = PositiveAtMost(node.Child("rate_hz"), 1000.0, "Hz");
+    c.rate_hz = PositiveAt(node, "rate_hz");
     if (c.rate_hz > 1000.0) throw InputError(node.Child("rate_hz").Where() + "at most 1000 Hz");
   }
   if (node.Has("depth_scale")) c.depth_scale = PositiveAt(node, "depth_scale");

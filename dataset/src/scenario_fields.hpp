@@ -11,8 +11,8 @@
 namespace doaslam::dataset::detail {
 
 // Bounds of what the simulator is built for: indoor robots and observers move at walking pace or
-// a little faster, a sequence lasts at most an hour, and the renderer's scenes of more than 192
-// robots fail inside MuJoCo 2.2.2 (mjr_makeContext; not resolved), so the count stops well short.
+// a little faster, a sequence lasts at most an hour, and scenes of more than 192 robots fail inside
+// MuJoCo 2.2.2's renderer (the cause was not found), so the count stops well short of that.
 inline constexpr double kMaxSpeed_mps = 10.0;
 inline constexpr double kMaxDuration_s = 3600.0;
 inline constexpr std::size_t kMaxRobots = 100;

@@ -219,7 +219,7 @@ TEST(Scenario, ValuesBeyondTheSimulatorsRangeAreErrors) {
   expect_bad("t60_s: 0.3", "t60_s: 1e6",
              {"bad.yaml:6", "room.t60_s: expected a positive number of at most 10 s"});
   expect_bad("rate_hz: 10", "rate_hz: 1e9",
-             {"bad.yaml:20", "camera.rate_hz: expected a positive number of at most 1000 Hz"});
+             {"bad.yaml:20", "camera.rate_hz: at most 1000 Hz"});
   expect_bad("rate_hz: 10}", "rate_hz: 10, depth_scale: 20000}",
              {"bad.yaml:20", "camera.depth_scale: depth_scale 20000 must lie in [100, 7832]",
               "8.36 m diagonal"});
