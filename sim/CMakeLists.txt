@@ -9,6 +9,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 doaslam_add_library(NAME sim
   SRCS
     src/array_synthesis.cpp
+    src/body_overlap.cpp
     src/depth_noise.cpp
     src/diffuse_noise.cpp
     src/direct_path.cpp

@@ -91,7 +91,9 @@ void SimulateScenario(const BenchArgs& args, const std::filesystem::path& dir) {
       throw InputError("--duration " + Fmt("%g", *args.duration_s) + ": " + e.what());
     }
   }
-  GenerateWithProgress(s, dir, {.num_threads = DefaultThreads(), .scenario_label = args.scenario, .scenario_note = note});
+  GenerateWithProgress(
+      s, dir,
+      {.num_threads = DefaultThreads(), .scenario_label = args.scenario, .scenario_note = note});
 }
 
 // why the DOA parts cannot run on `seq` (empty: they can)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <iostream>
 #include <stdexcept>
 #include <thread>
 
@@ -33,7 +34,9 @@ CLI::Validator Compare(const std::string& rule, const std::function<bool(double)
         } catch (const std::exception&) {
           used = 0;
         }
-        if (used != text.size() || !std::isfinite(value)) return "expected a number, got '" + text + "'";
+        if (used != text.size() || !std::isfinite(value)) {
+          return "expected a number, got '" + text + "'";
+        }
         return ok(value) ? std::string() : "must be " + rule + ", got " + text;
       },
       rule);
@@ -89,8 +92,10 @@ void RefuseOutputsInto(const dataset::Sequence& seq,
                        const std::vector<std::pair<std::string, std::string>>& outputs) {
   for (const auto& [option, path] : outputs) {
     if (!path.empty() && seq.Owns(path)) {
-      throw InputError(option + " " + path + ": would write over the input sequence '" + seq.Dir().string() +
-                       "' (its own files and image folders are never outputs); choose another path");
+      throw InputError(option + " " + path + ": would write over the input sequence '" +
+                       seq.Dir().string() +
+                       "' (its own files and image folders are never outputs); choose another "
+                       "path");
     }
   }
 }
@@ -114,6 +119,7 @@ void GenerateWithProgress(const dataset::Scenario& scenario, const std::filesyst
                           sim::GenerateOptions options) {
   ProgressBar bar("simulate " + scenario.name, static_cast<std::size_t>(sim::NumFrames(scenario)));
   options.progress = [&bar](int done, int) { bar.Update(static_cast<std::size_t>(done)); };
+  options.warning = [](const std::string& text) { std::cerr << "warning: " << text << "\n"; };
   sim::GenerateSequence(scenario, dir, options);
 }
 

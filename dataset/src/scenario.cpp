@@ -16,6 +16,10 @@ namespace {
 
 using detail::YamlNode;
 
+// texture periods of the room's surfaces: from a fine pattern to one tile per room side
+constexpr double kMinTile_m = 0.01;
+constexpr double kMaxTile_m = 50.0;
+
 Eigen::Vector2d Vec2(const YamlNode& node) {
   const auto v = node.Doubles(2);
   return {v[0], v[1]};
@@ -26,14 +30,25 @@ Eigen::Vector3d Vec3(const YamlNode& node) {
   return {v[0], v[1], v[2]};
 }
 
+// a name given in the file: free text, but not empty (it names the sequence, or the object in
+// objects.yaml and in messages)
+std::string Name(const YamlNode& node) {
+  std::string name = node.String("name");
+  if (name.find_first_not_of(" \t") == std::string::npos) {
+    throw InputError(node.Child("name").Where() + "expected a name, got an empty one");
+  }
+  return name;
+}
+
 double Positive(const YamlNode& node) {
   const double v = node.Double();
   if (!(v > 0.0)) throw InputError(node.Where() + "expected a positive number");
   return v;
 }
 
-SurfaceLook ReadLook(const YamlNode& node, const std::filesystem::path& base_dir,
-                     SurfaceLook look) {
+// `tiled`: a surface of the room, whose texture repeats every tile_m
+SurfaceLook ReadLook(const YamlNode& node, const std::filesystem::path& base_dir, SurfaceLook look,
+                     bool tiled) {
   node.RequireMap({"rgb", "texture", "png", "tile_m"});
   if (node.Has("rgb")) {
     const auto rgb = node.Child("rgb");
@@ -55,7 +70,20 @@ SurfaceLook ReadLook(const YamlNode& node, const std::filesystem::path& base_dir
       throw InputError(node.Child("png").Where() + "no such file '" + look.png.string() + "'");
     }
   }
-  if (node.Has("tile_m")) look.tile_m = Positive(node.Child("tile_m"));
+  if (node.Has("tile_m")) {
+    const auto tile = node.Child("tile_m");
+    if (!tiled) {
+      throw InputError(tile.Where() + "only the room's walls, floor and ceiling repeat their "
+                                      "texture (boxes, shelves, pillars and robots wrap it around "
+                                      "each part, posters show it once)");
+    }
+    look.tile_m = tile.Double();
+    if (!(look.tile_m >= kMinTile_m && look.tile_m <= kMaxTile_m)) {
+      throw InputError(tile.Where() + tile.node.Scalar() + " must lie in [" +
+                       detail::FormatExact(kMinTile_m) + ", " + detail::FormatExact(kMaxTile_m) +
+                       "] m");
+    }
+  }
   return look;
 }
 
@@ -69,9 +97,11 @@ RoomSpec ReadRoom(const YamlNode& node, const std::filesystem::path& base_dir) {
       throw InputError(size.Where() + "room sides must lie in [1, 50] m");
     }
   }
-  if (node.Has("walls")) room.walls = ReadLook(node.Child("walls"), base_dir, room.walls);
-  if (node.Has("floor")) room.floor = ReadLook(node.Child("floor"), base_dir, room.floor);
-  if (node.Has("ceiling")) room.ceiling = ReadLook(node.Child("ceiling"), base_dir, room.ceiling);
+  if (node.Has("walls")) room.walls = ReadLook(node.Child("walls"), base_dir, room.walls, true);
+  if (node.Has("floor")) room.floor = ReadLook(node.Child("floor"), base_dir, room.floor, true);
+  if (node.Has("ceiling")) {
+    room.ceiling = ReadLook(node.Child("ceiling"), base_dir, room.ceiling, true);
+  }
   if (node.Has("t60_s") && node.Has("absorption")) {
     throw InputError(node.Child("absorption").Where() + "give either t60_s or absorption");
   }
@@ -119,7 +149,7 @@ ClutterSpec ReadClutter(const YamlNode& node, const std::filesystem::path& base_
     const Eigen::Vector2d wh = Vec2(size);
     c.size_m = {wh.x(), 0.0, wh.y()};
     c.wall = node.String("wall");
-    c.look = {.rgb = {0.5, 0.5, 0.6}, .texture = TextureKind::kChecker, .tile_m = 0.2};
+    c.look = {.rgb = {0.5, 0.5, 0.6}, .texture = TextureKind::kChecker};
   } else {
     throw InputError(node.Child("kind").Where() + "unknown clutter kind '" + kind +
                      "' (known: box, shelf, pillar, poster)");
@@ -133,7 +163,7 @@ ClutterSpec ReadClutter(const YamlNode& node, const std::filesystem::path& base_
   }
   c.position_m = Vec2(node.Child("position_m"));
   if (node.Has("yaw_deg")) c.yaw_deg = node.Double("yaw_deg");
-  if (node.Has("look")) c.look = ReadLook(node.Child("look"), base_dir, c.look);
+  if (node.Has("look")) c.look = ReadLook(node.Child("look"), base_dir, c.look, false);
   detail::CheckClutterInside(c, room, node.Where());
   return c;
 }
@@ -142,25 +172,25 @@ RobotSpec ReadRobot(const YamlNode& node, const std::filesystem::path& base_dir,
                     const RoomSpec& room, int index) {
   node.RequireMap({"name", "model", "size_m", "look", "sound", "motion"});
   RobotSpec r;
-  r.name = node.Has("name") ? node.String("name") : "robot" + std::to_string(index + 1);
+  r.name = node.Has("name") ? Name(node) : "robot" + std::to_string(index + 1);
   const std::string model = node.Has("model") ? node.String("model") : "spark-t";
   if (model == "spark-t") {
     r = {.name = r.name,
          .model = RobotModel::kSparkT,
          .size_m = {0.34, 0.28, 0.36},
-         .look = {.rgb = {0.85, 0.45, 0.1}, .texture = TextureKind::kBlocks, .tile_m = 0.25},
+         .look = {.rgb = {0.85, 0.45, 0.1}, .texture = TextureKind::kBlocks},
          .sound = SoundProfile::kSmallWheeled};
   } else if (model == "agv") {
     r = {.name = r.name,
          .model = RobotModel::kAgv,
          .size_m = {0.9, 0.6, 0.4},
-         .look = {.rgb = {0.2, 0.35, 0.7}, .texture = TextureKind::kBlocks, .tile_m = 0.4},
+         .look = {.rgb = {0.2, 0.35, 0.7}, .texture = TextureKind::kBlocks},
          .sound = SoundProfile::kLargeWheeled};
   } else if (model == "box" || model == "cylinder") {
     r = {.name = r.name,
          .model = model == "box" ? RobotModel::kBox : RobotModel::kCylinder,
          .size_m = {0.4, 0.4, 0.4},
-         .look = {.rgb = {0.3, 0.6, 0.3}, .texture = TextureKind::kBlocks, .tile_m = 0.3},
+         .look = {.rgb = {0.3, 0.6, 0.3}, .texture = TextureKind::kBlocks},
          .sound = SoundProfile::kSmallWheeled};
   } else {
     throw InputError(node.Child("model").Where() + "unknown robot model '" + model +
@@ -171,7 +201,7 @@ RobotSpec ReadRobot(const YamlNode& node, const std::filesystem::path& base_dir,
     r.size_m = Vec3(size);
     if (r.size_m.minCoeff() < 0.05) throw InputError(size.Where() + "sizes must be >= 0.05 m");
   }
-  if (node.Has("look")) r.look = ReadLook(node.Child("look"), base_dir, r.look);
+  if (node.Has("look")) r.look = ReadLook(node.Child("look"), base_dir, r.look, false);
   if (node.Has("sound")) {
     const auto sound = node.Child("sound");
     const std::string s = sound.String();
@@ -208,8 +238,10 @@ RigSpec ReadRig(const YamlNode& node, const RoomSpec& room) {
       throw InputError(pitch.Where() + "pitch must lie in [-80, 80] degrees");
     }
   }
+  rig.array_where = node.Where();
   if (node.Has("T_cam_array")) {
     rig.cam_from_array = detail::ReadRigidTransform(node.Child("T_cam_array"));
+    rig.array_where = node.Child("T_cam_array").Where();
   }
   rig.motion = detail::ReadMotion(node.Child("motion"));
   if (rig.camera_height_m >= room.size_m.z()) {
@@ -223,8 +255,18 @@ RigSpec ReadRig(const YamlNode& node, const RoomSpec& room) {
 AudioSpec ReadAudio(const YamlNode& node) {
   node.RequireMap({"sample_rate_hz", "ambient_db_spl", "sensor_noise"});
   AudioSpec audio;
-  if (node.Has("sample_rate_hz")) audio.sample_rate_hz = Positive(node.Child("sample_rate_hz"));
-  if (node.Has("ambient_db_spl")) audio.ambient_db_spl = node.Double("ambient_db_spl");
+  if (node.Has("sample_rate_hz")) {
+    const auto rate = node.Child("sample_rate_hz");
+    audio.sample_rate_hz = rate.Double();
+    const std::string rule = detail::AudioRateRule(audio.sample_rate_hz);
+    if (!rule.empty()) throw InputError(rate.Where() + rate.node.Scalar() + " " + rule);
+  }
+  if (node.Has("ambient_db_spl")) {
+    const auto ambient = node.Child("ambient_db_spl");
+    audio.ambient_db_spl = ambient.Double();
+    const std::string rule = detail::AmbientRule(audio.ambient_db_spl);
+    if (!rule.empty()) throw InputError(ambient.Where() + ambient.node.Scalar() + " " + rule);
+  }
   if (node.Has("sensor_noise")) audio.sensor_noise = node.Child("sensor_noise").Bool();
   return audio;
 }
@@ -245,7 +287,7 @@ Scenario ParseScenario(const std::string& text, const std::string& source_name,
   s.source_text = text;
   s.source_name = source_name;
   s.name =
-      root.Has("name") ? root.String("name") : std::filesystem::path(source_name).stem().string();
+      root.Has("name") ? Name(root) : std::filesystem::path(source_name).stem().string();
   if (root.Has("duration_s")) {
     s.duration_s = detail::PositiveAtMost(root.Child("duration_s"), detail::kMaxDuration_s, "s");
   }
@@ -289,6 +331,12 @@ Scenario ParseScenario(const std::string& text, const std::string& source_name,
     }
   }
   if (root.Has("audio")) s.audio = ReadAudio(root.Child("audio"));
+  if (s.duration_s * s.camera.rate_hz < 1.0) {
+    throw InputError((root.Has("duration_s") ? root.Child("duration_s") : root).Where() +
+                     detail::FormatExact(s.duration_s) + " s at " +
+                     detail::FormatExact(s.camera.rate_hz) +
+                     " Hz gives no camera frame; duration_s x camera rate_hz must be >= 1");
+  }
   try {
     ValidateScenario(s);
   } catch (const InputError& e) {

@@ -35,6 +35,19 @@ double WallGap_m(const Eigen::Vector2d& xy, const RoomSpec& room) {
 
 namespace detail {
 
+std::string AudioRateRule(double fs_hz) {
+  // the recording is written as WAV (whole hertz); the synthesis needs 250 Hz or more
+  if (std::isfinite(fs_hz) && fs_hz >= 250.0 && fs_hz <= 384000.0 && fs_hz == std::round(fs_hz)) {
+    return "";
+  }
+  return "must be a whole number of hertz in [250, 384000]";
+}
+
+std::string AmbientRule(double ambient_dB_spl) {
+  if (std::isfinite(ambient_dB_spl) && ambient_dB_spl <= kMaxAmbient_dB_spl) return "";
+  return "must be at most " + Num(kMaxAmbient_dB_spl) + " dB SPL";
+}
+
 void CheckBodyInside(const MotionSpec& motion, const Eigen::Vector3d& size_m, const RoomSpec& room,
                      const std::string& where) {
   if (size_m.z() >= room.size_m.z()) {
@@ -115,16 +128,13 @@ void ValidateScenario(const Scenario& s) {
   if (!(c.rate_hz > 0.0) || s.duration_s * c.rate_hz < 1.0) {
     throw InputError(what + "duration_s x camera rate_hz must give at least one frame");
   }
-  // the recording is written as WAV (whole hertz); the synthesis needs 250 Hz or more
   const double fs_hz = s.audio.sample_rate_hz;
-  if (!(std::isfinite(fs_hz) && fs_hz >= 250.0 && fs_hz <= 384000.0 &&
-        fs_hz == std::round(fs_hz))) {
-    throw InputError(what + "audio sample_rate_hz = " + Num(fs_hz) +
-                     " must be a whole number of hertz in [250, 384000]");
+  if (const std::string rule = detail::AudioRateRule(fs_hz); !rule.empty()) {
+    throw InputError(what + "audio sample_rate_hz = " + Num(fs_hz) + " " + rule);
   }
-  if (!(std::isfinite(s.audio.ambient_db_spl) && s.audio.ambient_db_spl <= kMaxAmbient_dB_spl)) {
-    throw InputError(what + "audio ambient_db_spl = " + Num(s.audio.ambient_db_spl) +
-                     " must be at most " + Num(kMaxAmbient_dB_spl) + " dB SPL");
+  const double ambient = s.audio.ambient_db_spl;
+  if (const std::string rule = detail::AmbientRule(ambient); !rule.empty()) {
+    throw InputError(what + "audio ambient_db_spl = " + Num(ambient) + " " + rule);
   }
   for (const auto& robot : s.robots) {
     detail::CheckBodyInside(robot.motion, robot.size_m, s.room, robot.motion.where);

@@ -27,6 +27,10 @@ MotionSpec ReadMotion(const YamlNode& node);
 /// `camera:` with fovy_deg or fx/fy/cx/cy; rejects intrinsics MuJoCo 2.2.2 cannot render.
 CameraSpec ReadCameraSpec(const YamlNode& node);
 
+/// What an audio rate or ambient level must be (after the value in a message), or "" when it is.
+std::string AudioRateRule(double fs_hz);
+std::string AmbientRule(double ambient_dB_spl);
+
 /// Throws InputError "<where>..." when a body of `size_m` leaves the room at a waypoint (the
 /// rounded path stays in the convex hull of the waypoints, so checking them suffices).
 void CheckBodyInside(const MotionSpec& motion, const Eigen::Vector3d& size_m, const RoomSpec& room,

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -53,6 +54,22 @@ ShoeboxRoom ScenarioRoom(const dataset::Scenario& s) {
     }
   }
   return room;
+}
+
+void CheckArrayInsideRoom(const dataset::Scenario& s, const ScenarioMotion& motion) {
+  const ShoeboxRoom room{.size_m = s.room.size_m};
+  const Eigen::Matrix3Xd mics_in_array = AzureKinectArray().mic_positions_m;
+  const auto n = static_cast<long long>(std::floor(s.duration_s / kPoseStep_s + 1e-9));
+  for (long long k = 0; k <= n; ++k) {
+    const double t_s = static_cast<double>(k) * kPoseStep_s;
+    const Eigen::Isometry3d world_from_array = motion.WorldFromArray(t_s);
+    for (Eigen::Index m = 0; m < mics_in_array.cols(); ++m) {
+      char when[32];
+      std::snprintf(when, sizeof when, "at t = %.2f s ", t_s);
+      CheckInsideRoom(room, world_from_array * mics_in_array.col(m).eval(),
+                      s.rig.array_where + when + "microphone " + std::to_string(m));
+    }
+  }
 }
 
 AudioSignal SimulateScenarioAudio(const dataset::Scenario& s, const ScenarioMotion& motion,

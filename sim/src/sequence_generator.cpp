@@ -10,6 +10,7 @@
 #include "doaslam/dataset/sequence_writer.hpp"
 #include "doaslam/dataset/text_file.hpp"
 #include "doaslam/error.hpp"
+#include "doaslam/sim/body_overlap.hpp"
 #include "doaslam/sim/depth_noise.hpp"
 #include "doaslam/sim/renderer.hpp"
 #include "doaslam/sim/scenario_audio.hpp"
@@ -44,6 +45,10 @@ void GenerateSequence(const dataset::Scenario& s, const std::filesystem::path& d
   // a T60 the room cannot have fails here, before any frame is rendered
   if (options.audio) static_cast<void>(ScenarioRoom(s));
   const ScenarioMotion motion = PlanScenarioMotion(s);
+  if (options.audio) CheckArrayInsideRoom(s, motion);
+  for (const auto& crossing : CheckBodiesApart(s, motion)) {
+    if (options.warning) options.warning(crossing);
+  }
   dataset::SequenceWriter writer(dir, options.overwrite);
   // audio runs beside the renderer when there is a second thread (one shared clock, t = 0)
   auto audio_job = [&] { return SimulateScenarioAudio(s, motion, options.num_threads); };

@@ -229,6 +229,23 @@ TEST(Scenario, ValuesBeyondTheSimulatorsRangeAreErrors) {
              {"bad.yaml:4", "key 'duration_s' is given twice"});
   expect_bad("  t60_s: 0.3", "  t60_s: 0.3\n  size_m: [7, 5, 3]",
              {"bad.yaml:7", "key 'size_m' in room is given twice"});
+  // at the key's line, not at the file's first
+  expect_bad("audio: {ambient_db_spl: 25", "audio: {sample_rate_hz: 16000.5, ambient_db_spl: 25",
+             {"bad.yaml:21", "audio.sample_rate_hz: 16000.5 must be a whole number of hertz in "
+                             "[250, 384000]"});
+  expect_bad("ambient_db_spl: 25", "ambient_db_spl: 120",
+             {"bad.yaml:21", "audio.ambient_db_spl: 120 must be at most 100 dB SPL"});
+  expect_bad("duration_s: 2", "duration_s: 0.05",
+             {"bad.yaml:2", "duration_s: 0.05 s at 10 Hz gives no camera frame"});
+  // texture periods: only the room's surfaces have one, within [0.01, 50] m
+  expect_bad("tile_m: 0.5", "tile_m: 1e-6", {"bad.yaml:7", "room.floor.tile_m: 1e-6 must lie in "
+                                                           "[0.01, 50] m"});
+  expect_bad("model: agv", "model: agv\n    look: {tile_m: 0.3}",
+             {"bad.yaml:14", "robots[0].look.tile_m: only the room's walls, floor and ceiling "
+                             "repeat their texture"});
+  // names name the sequence and the objects
+  expect_bad("name: tiny", "name: \"\"", {"bad.yaml:1", "name: expected a name, got an empty one"});
+  expect_bad("- name: a", "- name: ' '", {"bad.yaml:12", "robots[0].name: expected a name"});
   std::string many = "robots:\n";
   for (int i = 0; i < 101; ++i) many += "  - {motion: {static: {position_m: [3, 3]}}}\n";
   ExpectErrorContaining<InputError>(

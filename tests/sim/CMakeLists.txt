@@ -1,6 +1,7 @@
 doaslam_add_test(MODULE sim
   SRCS
     array_synthesis_test.cpp
+    body_overlap_test.cpp
     depth_noise_test.cpp
     diffuse_noise_test.cpp
     noise_test.cpp

@@ -8,6 +8,7 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <array>
 #include <complex>
 #include <fstream>
 #include <map>
@@ -23,6 +24,7 @@
 #include "doaslam/dataset/tum_list.hpp"
 #include "doaslam/error.hpp"
 #include "doaslam/sim/renderer.hpp"
+#include "doaslam/sim/scenario_audio.hpp"
 #include "doaslam/sim/scenario_motion.hpp"
 #include "doaslam/sim/scene_model.hpp"
 #include "doaslam/sim/trajectory_sampling.hpp"
@@ -284,6 +286,27 @@ TEST(SequenceGenerator, AudioItCannotSimulateFailsBeforeRendering) {
   s = good;
   s.audio.ambient_db_spl = 120.0;
   expect_refused(s, {"audio ambient_db_spl = 120 must be at most 100 dB SPL"});
+  // an array that T_cam_array puts 5 m above the camera (cam -y; 0.5 + 5 cos 5° = 5.48 m), through
+  // the ceiling; or 0.6 m ahead of it (cam z) on a rig driving at 3.6 m/s towards the wall y = 5
+  // from y = 1: its front microphone passes the wall when the rig's centre (0.25 m behind the
+  // camera, 0.85 m behind the array) passes about y = 4.15, at t = 0.875 s
+  using Translation = std::array<const char*, 3>;  // of the array in the camera frame, m
+  auto with_array = [](const Translation& cam_t_array, const std::string& motion) {
+    std::string text = kScenario;
+    const std::string rig = "  motion: {static: {position_m: [3, 1], yaw_deg: 90}}";
+    text.replace(text.find(rig), rig.size(),
+                 std::string("  T_cam_array: [0, -1, 0, ") + cam_t_array[0] + ",  0, 0, -1, " +
+                     cam_t_array[1] + ",  1, 0, 0, " + cam_t_array[2] + ",  0, 0, 0, 1]\n" +
+                     "  motion: " + motion);
+    return dataset::ParseScenario(text, "crossing.yaml", {});
+  };
+  expect_refused(with_array({"0", "-5", "0"}, "{static: {position_m: [3, 1], yaw_deg: 90}}"),
+                 {"crossing.yaml:14: rig.T_cam_array: at t = 0.00 s microphone 0 = (3, 1.68578, "
+                  "5.48097) m is not strictly inside the room (6, 5, 3) m"});
+  expect_refused(with_array({"0", "0", "0.6"}, "{waypoints: [[0, 3, 1, 90], [1, 3, 4.6, 90]]}"),
+                 {"crossing.yaml:14: rig.T_cam_array: at t = 0.87 s microphone 2 = (2.98, "
+                  "5.01423"});
+  EXPECT_NO_THROW(CheckArrayInsideRoom(good, PlanScenarioMotion(good)));
 }
 
 }  // namespace

@@ -61,6 +61,27 @@ TEST(SimulateCli, WritesAValidSequenceWithOverrides) {
   EXPECT_FALSE(fs::exists(fs::path(out) / "audio.wav"));
 }
 
+// robots are kinematic: two that cross are rendered through each other, with a warning (from
+// 0.4 m apart at 1 m/s against each other: 30 cm deep at t = 0.3 s)
+TEST(SimulateCli, RobotsCrossingEachOtherAreAWarning) {
+  TempDir dir;
+  const fs::path file = dir.Write("cross.yaml", R"(duration_s: 0.3
+robots:
+  - {model: cylinder, motion: {path: {points: [[2.8, 3], [4, 3]], speed_mps: 0.5}}}
+  - {model: cylinder, motion: {path: {points: [[3.2, 3], [2, 3]], speed_mps: 0.5}}}
+rig:
+  motion: {static: {position_m: [3, 1], yaw_deg: 90}}
+)");
+  const CliRun run = Doaslam("simulate " + file.string() + " -o " + (dir.Path() / "seq").string() +
+                             " --width 64 --height 48 --no-audio");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(Contains(run.output, "warning: " + file.string() + ":3: robots[0].motion: robot "
+                                   "'robot1' and robot 'robot2' pass through each other at t = "
+                                   "0.05–0.30 s, up to 30 cm deep (robots are kinematic bodies)"))
+      << run.output;
+  EXPECT_TRUE(fs::is_regular_file(dir.Path() / "seq" / "rgb.txt"));
+}
+
 TEST(SimulateCli, BuiltinNameWinsOverAFolderOfThatName) {
   TempDir dir;
   fs::create_directory(dir.Path() / "static");
@@ -93,6 +114,17 @@ TEST(SimulateCli, BadInputExitsWith2AndWritesNothing) {
   EXPECT_TRUE(Contains(run.output, dry.string() + ": room.t60_s: t60_s = 0.001 is impossible for "
                                    "a (6, 5, 3) m room"))
       << run.output;
+  // a robot driving through the observer, found before anything is rendered
+  std::string through = kScenario;
+  through.replace(through.find("[[2, 3], [4, 3]], speed_mps: 0.5"), 32,
+                  "[[2, 1], [4, 1]], speed_mps: 0.4");
+  const fs::path into = dir.Write("into.yaml", through);
+  run = Doaslam("simulate " + into.string() + " -o " + out.string());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(Contains(run.output, into.string() + ":4: robots[0].motion: at t = 1.55 s robot "
+                                   "'robot1' at (2.62, 1.00) reaches 2 cm into the rig at (3.00, "
+                                   "1.00): a robot cannot pass through the observer"))
+      << run.output;
   const fs::path missing = dir.Path() / "missing.yaml";
   run = Doaslam("simulate " + missing.string() + " -o " + out.string());
   EXPECT_EQ(run.exit_code, 2);
@@ -114,8 +146,8 @@ TEST(SimulateCli, BadInputExitsWith2AndWritesNothing) {
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_TRUE(Contains(run.output, "simulate: give --width and --height together")) << run.output;
   EXPECT_FALSE(fs::exists(out));
-  // bad.yaml and dry.yaml, nothing else
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir.Path()), fs::directory_iterator()), 2);
+  // bad.yaml, dry.yaml and into.yaml, nothing else
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.Path()), fs::directory_iterator()), 3);
 }
 
 }  // namespace

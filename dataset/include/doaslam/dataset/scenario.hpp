@@ -108,17 +108,19 @@ struct RigSpec {
   double camera_pitch_deg = 0.0;          // downward tilt of the optical axis, degrees
   Eigen::Isometry3d cam_from_array = AzureKinectCamFromArray();  // T_cam_array
   MotionSpec motion;
+  std::string array_where;  // "<file>:<line>: rig.T_cam_array: " (or of rig:), for messages
   bool operator==(const RigSpec& o) const {
     return size_m == o.size_m && camera_height_m == o.camera_height_m &&
            camera_pitch_deg == o.camera_pitch_deg &&
-           cam_from_array.matrix() == o.cam_from_array.matrix() && motion == o.motion;
+           cam_from_array.matrix() == o.cam_from_array.matrix() && motion == o.motion &&
+           array_where == o.array_where;
   }
 };
 
 struct CameraSpec {
   int width = 640;              // pixels
   int height = 480;             // pixels
-  double fovy_deg = 60.0;       // vertical field of view; fy = (H/2)/tan(fovy/2), ALGORITHMS.md §7.8
+  double fovy_deg = 60.0;       // vertical field of view; fy = (H/2)/tan(fovy/2) (ALGORITHMS §7.8)
   double rate_hz = 30.0;        // frames per second
   double depth_scale = 1000.0;  // depth PNG units per metre (millimetres, FORMAT.md)
   bool depth_noise = false;     // Kinect-like noise and dropout (ALGORITHMS.md §7.8)

@@ -24,6 +24,11 @@ constexpr double kMinActiveSpeed_mps = 0.02;
 /// Room acoustics of the scenario: size and uniform Sabine β from t60_s, or β = √(1 − α).
 ShoeboxRoom ScenarioRoom(const dataset::Scenario& scenario);
 
+/// Throws InputError "<file>:<line>: rig.T_cam_array: at t = … s microphone k = (x, y, z) m is
+/// not strictly inside the room …" when a microphone of the array leaves the room at an instant
+/// of [0, duration_s] (sampled as the synthesis samples the array, every 0.01 s).
+void CheckArrayInsideRoom(const dataset::Scenario& scenario, const ScenarioMotion& motion);
+
 /// The Azure Kinect recording (full scale 1.0) over [0, duration_s), sample 0 at t = 0.
 /// Deterministic in the scenario seed; `num_threads` workers share the synthesis.
 AudioSignal SimulateScenarioAudio(const dataset::Scenario& scenario, const ScenarioMotion& motion,

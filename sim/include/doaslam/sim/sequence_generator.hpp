@@ -19,6 +19,7 @@ struct GenerateOptions {
   std::string scenario_label;  // generator.scenario of sequence.yaml; empty = source_name
   std::string scenario_note;   // comment line prepended to the scenario.yaml copy; may be empty
   std::function<void(int frames_done, int num_frames)> progress;  // called after every frame
+  std::function<void(const std::string&)> warning;  // robots crossing (CheckBodiesApart), first
 
   /// Throws ConfigError naming the field.
   void Validate() const;
@@ -29,8 +30,8 @@ int NumFrames(const dataset::Scenario& scenario);
 
 /// Writes the sequence of `scenario` into `dir` through dataset::SequenceWriter (nothing appears
 /// at `dir` unless every file was written). Same scenario and seed, byte-identical files.
-/// Throws InputError for an invalid scenario before anything is written, IoError when `dir`
-/// exists without `overwrite` or cannot be written.
+/// Throws InputError for an invalid scenario (CheckBodiesApart included) before anything is
+/// written, IoError when `dir` exists without `overwrite` or cannot be written.
 void GenerateSequence(const dataset::Scenario& scenario, const std::filesystem::path& dir,
                       const GenerateOptions& options = {});
 
