@@ -32,7 +32,25 @@ struct SimulateArgs {
   int threads = 0;
   bool force = false;
   bool list = false;
+  bool check = false;
 };
+
+// `--check`: what GenerateSequence checks first, and what it would write
+void CheckOnly(const dataset::Scenario& s, bool audio) {
+  int warnings = 0;
+  static_cast<void>(sim::CheckScenario(s, audio, [&](const std::string& text) {
+    std::cerr << "warning: " << text << "\n";
+    ++warnings;
+  }));
+  std::cout << s.source_name << ": scenario '" << s.name << "' is valid: " << sim::NumFrames(s)
+            << " frames of " << s.camera.width << "x" << s.camera.height << " at "
+            << s.camera.rate_hz << " Hz, " << s.robots.size()
+            << (s.robots.size() == 1 ? " robot, " : " robots, ")
+            << (audio ? "audio at " + std::to_string(static_cast<long>(s.audio.sample_rate_hz)) +
+                            " Hz"
+                      : std::string("no audio"))
+            << "; " << warnings << " warning" << (warnings == 1 ? "" : "s") << "\n";
+}
 
 void RunSimulate(const SimulateArgs& args) {
   if (args.list) {
@@ -45,7 +63,12 @@ void RunSimulate(const SimulateArgs& args) {
     return;
   }
   if (args.scenario.empty()) throw InputError("simulate: give a scenario file or built-in name");
-  if (args.output.empty()) throw InputError("simulate: give the output folder with -o SEQ");
+  if (args.output.empty() && !args.check) {
+    throw InputError("simulate: give the output folder with -o SEQ (or --check)");
+  }
+  if (args.check && !args.output.empty()) {
+    throw InputError("simulate: --check writes nothing; drop -o " + args.output);
+  }
   if (args.width.has_value() != args.height.has_value()) {
     throw InputError("simulate: give --width and --height together");
   }
@@ -78,6 +101,10 @@ void RunSimulate(const SimulateArgs& args) {
     } catch (const InputError& e) {
       throw InputError(std::string(e.what()) + " (after the command-line overrides" + note + ")");
     }
+  }
+  if (args.check) {
+    CheckOnly(s, !args.no_audio);
+    return;
   }
   sim::GenerateOptions options{
       .audio = !args.no_audio,
@@ -119,6 +146,8 @@ void RegisterSimulateCommand(CLI::App& app) {
       ->check(NonNegative());
   cmd->add_flag("--force", args->force, "Replace an existing output folder");
   cmd->add_flag("--list", args->list, "List the built-in scenarios");
+  cmd->add_flag("--check", args->check,
+                "Check the scenario (file, motions, bodies, array) and write nothing");
   cmd->callback([args] { RunSimulate(*args); });
 }
 

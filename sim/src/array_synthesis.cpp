@@ -121,10 +121,27 @@ AudioSignal SynthesizeArray(const ShoeboxRoom& room, const ArrayGeometry& array,
   if (num_frames < 0) {
     throw InputError("num_frames = " + std::to_string(num_frames) + "; violated: num_frames >= 0");
   }
+  // the image-source model holds inside the room only; the poses are the trajectories' knots,
+  // and the room is convex, so positions between them are inside too
+  auto at_pose = [](const std::string& what, std::size_t k, const Trajectory& trajectory) {
+    return what + " at pose " + std::to_string(k) + " of its trajectory (t = " +
+           ::doaslam::detail::ValueToString(trajectory[k].t_s) + " s)";
+  };
   ValidateTrajectory(world_from_array, "array trajectory");
+  for (std::size_t k = 0; k < world_from_array.size(); ++k) {
+    for (int m = 0; m < array.NumMics(); ++m) {
+      CheckInsideRoom(room, world_from_array[k].world_from_body * array.mic_positions_m.col(m),
+                      at_pose("microphone " + std::to_string(m), k, world_from_array));
+    }
+  }
   for (std::size_t s = 0; s < sources.size(); ++s) {
     const std::string name = "source " + std::to_string(s);
-    ValidateTrajectory(sources[s].world_from_source, name + " trajectory");
+    const Trajectory& trajectory = sources[s].world_from_source;
+    ValidateTrajectory(trajectory, name + " trajectory");
+    for (std::size_t k = 0; k < trajectory.size(); ++k) {
+      CheckInsideRoom(room, trajectory[k].world_from_body.translation(),
+                      at_pose(name, k, trajectory));
+    }
     const Eigen::VectorXf& x = sources[s].signal;
     for (Eigen::Index i = 0; i < x.size(); ++i) {
       if (!std::isfinite(x(i))) {

@@ -38,17 +38,23 @@ int NumFrames(const dataset::Scenario& s) {
   return std::max(1, static_cast<int>(std::floor(s.duration_s * s.camera.rate_hz + 1e-9)));
 }
 
+ScenarioMotion CheckScenario(const dataset::Scenario& s, bool audio,
+                             const std::function<void(const std::string&)>& warning) {
+  dataset::ValidateScenario(s);
+  // a T60 the room cannot have fails here, before any frame is rendered
+  if (audio) static_cast<void>(ScenarioRoom(s));
+  ScenarioMotion motion = PlanScenarioMotion(s);
+  if (audio) CheckArrayInsideRoom(s, motion);
+  for (const auto& crossing : CheckBodiesApart(s, motion)) {
+    if (warning) warning(crossing);
+  }
+  return motion;
+}
+
 void GenerateSequence(const dataset::Scenario& s, const std::filesystem::path& dir,
                       const GenerateOptions& options) {
   options.Validate();
-  dataset::ValidateScenario(s);
-  // a T60 the room cannot have fails here, before any frame is rendered
-  if (options.audio) static_cast<void>(ScenarioRoom(s));
-  const ScenarioMotion motion = PlanScenarioMotion(s);
-  if (options.audio) CheckArrayInsideRoom(s, motion);
-  for (const auto& crossing : CheckBodiesApart(s, motion)) {
-    if (options.warning) options.warning(crossing);
-  }
+  const ScenarioMotion motion = CheckScenario(s, options.audio, options.warning);
   dataset::SequenceWriter writer(dir, options.overwrite);
   // audio runs beside the renderer when there is a second thread (one shared clock, t = 0)
   auto audio_job = [&] { return SimulateScenarioAudio(s, motion, options.num_threads); };

@@ -372,13 +372,21 @@ TEST(ArraySynthesis, BadInputNamesWhatAndWhere) {
                         {{x, Static({1, 1, 1})}, {bad, Static({1, 1, 1})}}, 0.0, 800, o);
       },
       {"source 1 signal: sample 17 is nan"});
-  // the source leaves the 4 m room; the point where that is caught depends on the block split
+  // the source leaves the 4 m room; so does the array (its first microphone at y + 0.02 m)
   ExpectErrorContaining<InputError>(
       [&] {
         SynthesizeArray(room, TwoMicArray(), array, {{x, Line({1, 1, 1}, {5, 1, 1}, 0.1)}}, 0.0,
                         800, o);
       },
-      {"source = (", "is not strictly inside the room (4, 3.5, 2.5) m"});
+      {"source 0 at pose 1 of its trajectory (t = 0.1 s) = (5, 1, 1) m is not strictly inside "
+       "the room (4, 3.5, 2.5) m"});
+  ExpectErrorContaining<InputError>(
+      [&] {
+        SynthesizeArray(room, TwoMicArray(), Line({2, 1, 1}, {4.01, 1, 1}, 0.1),
+                        {{x, Static({1, 1, 1})}}, 0.0, 800, o);
+      },
+      {"microphone 0 at pose 1 of its trajectory (t = 0.1 s) = (4.01, 1.02, 1) m is not strictly "
+       "inside the room"});
   ExpectErrorContaining<ConfigError>(
       [&] { SynthesizeArray(room, TwoMicArray(), array, {}, 0.0, 800, {.fs_hz = 0.0}); },
       {"SynthesisOptions::fs_hz = 0", "violated: std::isfinite(fs_hz) && fs_hz >= 250.0"});

@@ -72,13 +72,21 @@ robots:
 rig:
   motion: {static: {position_m: [3, 1], yaw_deg: 90}}
 )");
+  const std::string warning = "warning: " + file.string() + ":3: robots[0].motion: robot "
+                              "'robot1' and robot 'robot2' pass through each other at t = "
+                              "0.05–0.30 s, up to 30 cm deep (robots are kinematic bodies)";
+  // --check says so and writes nothing
+  const CliRun check = Doaslam("simulate " + file.string() + " --check --width 64 --height 48");
+  ASSERT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_TRUE(Contains(check.output, warning)) << check.output;
+  EXPECT_TRUE(Contains(check.output, file.string() + ": scenario 'cross' is valid: 9 frames of "
+                                     "64x48 at 30 Hz, 2 robots, audio at 16000 Hz; 1 warning"))
+      << check.output;
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.Path()), fs::directory_iterator()), 1);
   const CliRun run = Doaslam("simulate " + file.string() + " -o " + (dir.Path() / "seq").string() +
                              " --width 64 --height 48 --no-audio");
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_TRUE(Contains(run.output, "warning: " + file.string() + ":3: robots[0].motion: robot "
-                                   "'robot1' and robot 'robot2' pass through each other at t = "
-                                   "0.05–0.30 s, up to 30 cm deep (robots are kinematic bodies)"))
-      << run.output;
+  EXPECT_TRUE(Contains(run.output, warning)) << run.output;
   EXPECT_TRUE(fs::is_regular_file(dir.Path() / "seq" / "rgb.txt"));
 }
 
@@ -119,12 +127,14 @@ TEST(SimulateCli, BadInputExitsWith2AndWritesNothing) {
   through.replace(through.find("[[2, 3], [4, 3]], speed_mps: 0.5"), 32,
                   "[[2, 1], [4, 1]], speed_mps: 0.4");
   const fs::path into = dir.Write("into.yaml", through);
-  run = Doaslam("simulate " + into.string() + " -o " + out.string());
-  EXPECT_EQ(run.exit_code, 2);
-  EXPECT_TRUE(Contains(run.output, into.string() + ":4: robots[0].motion: at t = 1.55 s robot "
-                                   "'robot1' at (2.62, 1.00) reaches 2 cm into the rig at (3.00, "
-                                   "1.00): a robot cannot pass through the observer"))
-      << run.output;
+  for (const std::string& output : {" -o " + out.string(), std::string(" --check")}) {
+    run = Doaslam("simulate " + into.string() + output);
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_TRUE(Contains(run.output, into.string() + ":4: robots[0].motion: at t = 1.55 s robot "
+                                     "'robot1' at (2.62, 1.00) reaches 2 cm into the rig at (3.00, "
+                                     "1.00): a robot cannot pass through the observer"))
+        << run.output;
+  }
   const fs::path missing = dir.Path() / "missing.yaml";
   run = Doaslam("simulate " + missing.string() + " -o " + out.string());
   EXPECT_EQ(run.exit_code, 2);

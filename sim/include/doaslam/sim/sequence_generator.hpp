@@ -9,6 +9,7 @@
 #include <string>
 
 #include "doaslam/dataset/scenario.hpp"
+#include "doaslam/sim/scenario_motion.hpp"
 
 namespace doaslam::sim {
 
@@ -28,9 +29,15 @@ struct GenerateOptions {
 /// Frames of a scenario: floor(duration_s · rate_hz) frames at t = k / rate_hz (at least one).
 int NumFrames(const dataset::Scenario& scenario);
 
+/// Every check GenerateSequence makes before it writes anything: ValidateScenario, with `audio`
+/// the room's T60 and CheckArrayInsideRoom, and CheckBodiesApart on the planned motion, which is
+/// returned. Throws InputError; each pair of robots crossing each other goes to `warning` (if set).
+ScenarioMotion CheckScenario(const dataset::Scenario& scenario, bool audio,
+                             const std::function<void(const std::string&)>& warning);
+
 /// Writes the sequence of `scenario` into `dir` through dataset::SequenceWriter (nothing appears
 /// at `dir` unless every file was written). Same scenario and seed, byte-identical files.
-/// Throws InputError for an invalid scenario (CheckBodiesApart included) before anything is
+/// Throws InputError for an invalid scenario (the checks of CheckScenario) before anything is
 /// written, IoError when `dir` exists without `overwrite` or cannot be written.
 void GenerateSequence(const dataset::Scenario& scenario, const std::filesystem::path& dir,
                       const GenerateOptions& options = {});
