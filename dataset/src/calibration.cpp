@@ -7,8 +7,9 @@
 #include <cmath>
 
 #include "atomic_file.hpp"
-#include "rigid_transform.hpp"
+#include "doaslam/audio/audio_signal.hpp"
 #include "doaslam/error.hpp"
+#include "rigid_transform.hpp"
 #include "text_lines.hpp"
 #include "yaml_util.hpp"
 
@@ -78,11 +79,11 @@ bool NameHas(std::string name, const char* a, const char* b) {
 
 void Calibration::Validate() const {
   camera.Validate();
-  DOASLAM_CHECK_OPTION("Calibration", depth_scale, std::isfinite(depth_scale) && depth_scale > 0);
+  DOASLAM_CHECK_RANGE("Calibration", depth_scale, kMinDepthScale, kMaxDepthScale);
   if (array) array->Validate();
   if (audio) {
-    DOASLAM_CHECK_OPTION("Calibration", audio->sample_rate_hz,
-                         std::isfinite(audio->sample_rate_hz) && audio->sample_rate_hz > 0);
+    DOASLAM_CHECK_RANGE("Calibration", audio->sample_rate_hz, kMinSampleRate_hz,
+                        kMaxSampleRate_hz);
     DOASLAM_CHECK_OPTION("Calibration", audio->channels, audio->channels > 0);
     if (array && array->NumMics() != audio->channels) {
       throw ConfigError("Calibration: audio.channels = " + std::to_string(audio->channels) +
@@ -90,7 +91,7 @@ void Calibration::Validate() const {
     }
   }
   if (!detail::IsRigid(cam_from_array.matrix())) {
-    throw ConfigError("Calibration: cam_from_array is not a rigid transform (orthonormal "
+    throw ConfigError("Calibration: cam_from_array is not a rigid transform (finite, orthonormal "
                       "rotation with det +1, last row 0 0 0 1)");
   }
 }
@@ -100,17 +101,20 @@ Calibration ReadCalibration(const std::filesystem::path& file) {
   root.RequireMap({"camera", "audio", "array", "T_cam_array"});
   Calibration calibration;
   calibration.camera = ReadCamera(root.Child("camera"), &calibration.depth_scale);
-  if (calibration.depth_scale <= 0) {
-    throw InputError(root.Child("camera").Child("depth_scale").Where() +
-                     "expected a positive number of depth units per metre");
+  if (!(calibration.depth_scale >= kMinDepthScale && calibration.depth_scale <= kMaxDepthScale)) {
+    throw InputError(root.Child("camera").Child("depth_scale").Where() + "expected " +
+                     Num(kMinDepthScale) + " to " + Num(kMaxDepthScale) +
+                     " depth units per metre");
   }
   if (root.Has("audio")) {
     const auto audio = root.Child("audio");
     audio.RequireMap({"sample_rate_hz", "channels"});
     calibration.audio = AudioFormat{.sample_rate_hz = audio.Double("sample_rate_hz"),
                                     .channels = audio.Int("channels")};
-    if (calibration.audio->sample_rate_hz <= 0) {
-      throw InputError(audio.Child("sample_rate_hz").Where() + "expected a positive rate in Hz");
+    const double fs_hz = calibration.audio->sample_rate_hz;
+    if (!(fs_hz >= kMinSampleRate_hz && fs_hz <= kMaxSampleRate_hz)) {
+      throw InputError(audio.Child("sample_rate_hz").Where() + "expected a rate of " +
+                       Num(kMinSampleRate_hz) + " to " + Num(kMaxSampleRate_hz) + " Hz");
     }
     if (calibration.audio->channels <= 0) {
       throw InputError(audio.Child("channels").Where() + "expected a positive channel count");

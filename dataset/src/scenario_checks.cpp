@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include "doaslam/audio/audio_signal.hpp"
 #include "doaslam/error.hpp"
 #include "scenario_fields.hpp"
 
@@ -37,10 +38,11 @@ namespace detail {
 
 std::string AudioRateRule(double fs_hz) {
   // the recording is written as WAV (whole hertz); the synthesis needs 250 Hz or more
-  if (std::isfinite(fs_hz) && fs_hz >= 250.0 && fs_hz <= 384000.0 && fs_hz == std::round(fs_hz)) {
+  if (fs_hz >= kMinSampleRate_hz && fs_hz <= kMaxSampleRate_hz && fs_hz == std::round(fs_hz)) {
     return "";
   }
-  return "must be a whole number of hertz in [250, 384000]";
+  return "must be a whole number of hertz in [" + Num(kMinSampleRate_hz) + ", " +
+         Num(kMaxSampleRate_hz) + "]";
 }
 
 std::string AmbientRule(double ambient_dB_spl) {

@@ -57,7 +57,7 @@ DeltaUnit ParseDeltaUnit(const std::string& text) {
 
 void AteOptions::Validate() const {
   association.Validate();
-  DOASLAM_CHECK_OPTION("AteOptions", scale, scale >= kMinScale && scale <= kMaxScale);
+  DOASLAM_CHECK_RANGE("AteOptions", scale, kMinScale, kMaxScale);
 }
 
 void RpeOptions::Validate() const {
@@ -67,7 +67,7 @@ void RpeOptions::Validate() const {
                        delta_unit == DeltaUnit::kSeconds ||
                            (delta >= 1 && delta == std::floor(delta)));
   DOASLAM_CHECK_OPTION("RpeOptions", offset_s, std::isfinite(offset_s));
-  DOASLAM_CHECK_OPTION("RpeOptions", scale, scale >= kMinScale && scale <= kMaxScale);
+  DOASLAM_CHECK_RANGE("RpeOptions", scale, kMinScale, kMaxScale);
 }
 
 AteResult ComputeAte(const Trajectory& groundtruth, const Trajectory& estimate,
@@ -78,7 +78,7 @@ AteResult ComputeAte(const Trajectory& groundtruth, const Trajectory& estimate,
                                                   options.association);
   if (pairs.size() < 3) {
     throw InputError("only " + std::to_string(pairs.size()) + " pose pair(s) match within " +
-                     std::to_string(options.association.max_difference_s) +
+                     ::doaslam::detail::ValueToString(options.association.max_difference_s) +
                      " s; at least 3 are needed (do the clocks differ? try --offset or --max-diff)");
   }
   const auto n = static_cast<Eigen::Index>(pairs.size());
@@ -137,7 +137,8 @@ RpeResult ComputeRpe(const Trajectory& groundtruth, const Trajectory& estimate,
   }
   if (trans.empty()) {
     throw InputError("no RPE pair: the trajectories do not overlap in time for a delta of " +
-                     std::to_string(options.delta) + " " + ToString(options.delta_unit));
+                     ::doaslam::detail::ValueToString(options.delta) + " " +
+                     ToString(options.delta_unit));
   }
   return {ComputeStatistics(std::move(trans)), ComputeStatistics(std::move(rot))};
 }

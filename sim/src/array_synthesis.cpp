@@ -8,6 +8,7 @@
 #include <string>
 #include <thread>
 
+#include "doaslam/audio/audio_signal.hpp"
 #include "doaslam/error.hpp"
 #include "doaslam/sim/rir.hpp"
 #include "doaslam/sim/trajectory_sampling.hpp"
@@ -89,17 +90,20 @@ std::vector<Task> Tasks(std::size_t num_sources, const std::vector<detail::Refle
 }  // namespace
 
 void SynthesisOptions::Validate() const {
-  DOASLAM_CHECK_OPTION("SynthesisOptions", fs_hz, std::isfinite(fs_hz) && fs_hz >= 250.0);
+  DOASLAM_CHECK_RANGE("SynthesisOptions", fs_hz, kMinSampleRate_hz, kMaxSampleRate_hz);
   DOASLAM_CHECK_OPTION("SynthesisOptions", block_samples,
-                       block_samples >= 16 && block_samples % 2 == 0);
-  DOASLAM_CHECK_OPTION("SynthesisOptions", early_max_order, early_max_order >= 0);
+                       block_samples >= 16 && block_samples <= (1 << 16) && block_samples % 2 == 0);
+  // (2K+1)^3 images are re-imaged every block; order 20 is already 68921 of them
+  DOASLAM_CHECK_RANGE("SynthesisOptions", early_max_order, 0, 20);
   DOASLAM_CHECK_OPTION("SynthesisOptions", late_update_s,
                        std::isfinite(late_update_s) && late_update_s * fs_hz >= 1.0);
-  DOASLAM_CHECK_OPTION("SynthesisOptions", late_samples, late_samples >= 0);
+  DOASLAM_CHECK_RANGE("SynthesisOptions", late_samples, 0, (1 << 24));
   DOASLAM_CHECK_OPTION("SynthesisOptions", late_sinc_taps,
-                       late_sinc_taps == 0 || (late_sinc_taps >= 2 && late_sinc_taps % 2 == 0));
+                       late_sinc_taps == 0 || (late_sinc_taps >= 2 && late_sinc_taps <= 4096 &&
+                                               late_sinc_taps % 2 == 0));
   DOASLAM_CHECK_OPTION("SynthesisOptions", direct_sinc_taps,
-                       direct_sinc_taps >= 2 && direct_sinc_taps % 2 == 0);
+                       direct_sinc_taps >= 2 && direct_sinc_taps <= 4096 &&
+                           direct_sinc_taps % 2 == 0);
   DOASLAM_CHECK_OPTION("SynthesisOptions", direct_knot_samples, direct_knot_samples >= 1);
   DOASLAM_CHECK_OPTION("SynthesisOptions", num_threads, num_threads >= 1);
   DOASLAM_CHECK_OPTION("SynthesisOptions", mic_azimuth_rad, std::isfinite(mic_azimuth_rad));

@@ -12,11 +12,12 @@
 namespace doaslam::sim {
 
 void DepthNoiseOptions::Validate() const {
-  DOASLAM_CHECK_OPTION("DepthNoiseOptions", shift_std_px, shift_std_px >= 0.0);
-  DOASLAM_CHECK_OPTION("DepthNoiseOptions", focal_px, focal_px > 0.0);
-  DOASLAM_CHECK_OPTION("DepthNoiseOptions", baseline_m, baseline_m > 0.0);
-  DOASLAM_CHECK_OPTION("DepthNoiseOptions", subpixel, subpixel > 0.0);
-  DOASLAM_CHECK_OPTION("DepthNoiseOptions", inverse_depth_std, inverse_depth_std >= 0.0);
+  // a structured-light sensor's range of values (defaults: Kinect v1, ALGORITHMS.md §7.8)
+  DOASLAM_CHECK_RANGE("DepthNoiseOptions", shift_std_px, 0.0, 10);
+  DOASLAM_CHECK_RANGE("DepthNoiseOptions", focal_px, 1.0, 1e6);
+  DOASLAM_CHECK_RANGE("DepthNoiseOptions", baseline_m, 1e-3, 10);
+  DOASLAM_CHECK_RANGE("DepthNoiseOptions", subpixel, 1.0, 1024);
+  DOASLAM_CHECK_RANGE("DepthNoiseOptions", inverse_depth_std, 0.0, 100);
   DOASLAM_CHECK_OPTION("DepthNoiseOptions", min_depth_m, min_depth_m >= 0.0);
   DOASLAM_CHECK_OPTION("DepthNoiseOptions", max_depth_m, max_depth_m > min_depth_m);
 }

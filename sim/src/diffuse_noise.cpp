@@ -11,6 +11,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "doaslam/audio/real_fft.hpp"
+#include "doaslam/audio/audio_signal.hpp"
 #include "doaslam/error.hpp"
 
 namespace doaslam::sim {
@@ -57,13 +58,15 @@ double DiffuseCoherence(DiffuseField field, double f_hz, double d_m, double c_mp
 }
 
 void DiffuseNoiseOptions::Validate() const {
-  DOASLAM_CHECK_OPTION("DiffuseNoiseOptions", fs_hz, std::isfinite(fs_hz) && fs_hz > 0.0);
-  DOASLAM_CHECK_OPTION("DiffuseNoiseOptions", c_mps, std::isfinite(c_mps) && c_mps > 0.0);
+  DOASLAM_CHECK_RANGE("DiffuseNoiseOptions", fs_hz, kMinSampleRate_hz, kMaxSampleRate_hz);
+  DOASLAM_CHECK_RANGE("DiffuseNoiseOptions", c_mps, 100.0, 2000.0);
   DOASLAM_CHECK_OPTION("DiffuseNoiseOptions", segment_samples,
-                       segment_samples >= 16 && segment_samples % 2 == 0);
+                       segment_samples >= 16 && segment_samples <= (1 << 20) &&
+                           segment_samples % 2 == 0);
   DOASLAM_CHECK_OPTION("DiffuseNoiseOptions", crossfade_samples,
                        crossfade_samples >= 0 && 2 * crossfade_samples <= segment_samples);
-  DOASLAM_CHECK_OPTION("DiffuseNoiseOptions", rms, std::isfinite(rms) && rms >= 0.0);
+  // pascals: 1e4 Pa RMS is 174 dB SPL, beyond any sound a room holds
+  DOASLAM_CHECK_RANGE("DiffuseNoiseOptions", rms, 0.0, 1e4);
 }
 
 AudioSignal DiffuseNoise(const ArrayGeometry& array, Eigen::Index num_frames,

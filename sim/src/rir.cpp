@@ -13,6 +13,7 @@
 #include <string>
 #include <thread>
 
+#include "doaslam/audio/audio_signal.hpp"
 #include "doaslam/error.hpp"
 #include "windowed_sinc.hpp"
 
@@ -158,16 +159,18 @@ void AccumulateImages(const LoopContext& ctx, const std::vector<AxisImage>& xs,
 
 void RirOptions::Validate() const {
   // the 8 ms windowed sinc needs at least 2 taps (ALGORITHMS.md §7.2)
-  DOASLAM_CHECK_OPTION("RirOptions", fs_hz, std::isfinite(fs_hz) && fs_hz >= 250.0);
-  DOASLAM_CHECK_OPTION("RirOptions", num_samples, num_samples >= 0);
+  DOASLAM_CHECK_RANGE("RirOptions", fs_hz, kMinSampleRate_hz, kMaxSampleRate_hz);
+  // 2^24 samples: 350 s at 48 kHz, beyond any room's reverberation
+  DOASLAM_CHECK_RANGE("RirOptions", num_samples, 0, (1 << 24));
   DOASLAM_CHECK_OPTION("RirOptions", max_order, max_order >= -1);
   DOASLAM_CHECK_OPTION("RirOptions", min_order, min_order >= 0);
   DOASLAM_CHECK_OPTION("RirOptions", min_order, max_order < 0 || min_order <= max_order);
   DOASLAM_CHECK_OPTION("RirOptions", mic_azimuth_rad, std::isfinite(mic_azimuth_rad));
   DOASLAM_CHECK_OPTION("RirOptions", mic_elevation_rad, std::isfinite(mic_elevation_rad));
-  DOASLAM_CHECK_OPTION("RirOptions", sinc_points_per_sample, sinc_points_per_sample >= 8);
+  DOASLAM_CHECK_RANGE("RirOptions", sinc_points_per_sample, 8, 4096);
   DOASLAM_CHECK_OPTION("RirOptions", sinc_taps,
-                       sinc_taps == 0 || (sinc_taps >= 2 && sinc_taps % 2 == 0));
+                       sinc_taps == 0 ||
+                           (sinc_taps >= 2 && sinc_taps <= 4096 && sinc_taps % 2 == 0));
   DOASLAM_CHECK_OPTION("RirOptions", num_threads, num_threads >= 1);
 }
 

@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "doaslam/audio/audio_signal.hpp"
 #include "doaslam/error.hpp"
 #include "doaslam/sim/noise.hpp"
 #include "doaslam/sim/sensor_model.hpp"
@@ -29,23 +30,24 @@ struct Line {
 }  // namespace
 
 void RobotNoiseOptions::Validate() const {
-  DOASLAM_CHECK_OPTION("RobotNoiseOptions", fs_hz, std::isfinite(fs_hz) && fs_hz > 0.0);
+  DOASLAM_CHECK_RANGE("RobotNoiseOptions", fs_hz, kMinSampleRate_hz, kMaxSampleRate_hz);
   DOASLAM_CHECK_OPTION("RobotNoiseOptions", wheel_radius_m,
                        std::isfinite(wheel_radius_m) && wheel_radius_m > 0.0);
   DOASLAM_CHECK_OPTION("RobotNoiseOptions", gear_ratio,
                        std::isfinite(gear_ratio) && gear_ratio > 0.0);
   DOASLAM_CHECK_OPTION("RobotNoiseOptions", pole_pairs, pole_pairs >= 1);
   DOASLAM_CHECK_OPTION("RobotNoiseOptions", gear_teeth, gear_teeth >= 1);
-  DOASLAM_CHECK_OPTION("RobotNoiseOptions", num_harmonics, num_harmonics >= 1);
-  DOASLAM_CHECK_OPTION("RobotNoiseOptions", v_ref_mps, std::isfinite(v_ref_mps) && v_ref_mps > 0.0);
+  DOASLAM_CHECK_RANGE("RobotNoiseOptions", num_harmonics, 1, 1000);
+  DOASLAM_CHECK_RANGE("RobotNoiseOptions", v_ref_mps, 0.01, 100.0);
   DOASLAM_CHECK_OPTION("RobotNoiseOptions", tread_lugs, tread_lugs >= 0);
-  DOASLAM_CHECK_OPTION("RobotNoiseOptions", am_depth, am_depth >= 0.0 && am_depth <= 1.0);
+  DOASLAM_CHECK_RANGE("RobotNoiseOptions", am_depth, 0.0, 1.0);
   DOASLAM_CHECK_OPTION("RobotNoiseOptions", fan_rpm, std::isfinite(fan_rpm) && fan_rpm >= 0.0);
   DOASLAM_CHECK_OPTION("RobotNoiseOptions", fan_blades, fan_blades >= 1);
   DOASLAM_CHECK_OPTION("RobotNoiseOptions", jitter_std, jitter_std >= 0.0 && jitter_std < 0.1);
-  DOASLAM_CHECK_OPTION("RobotNoiseOptions", tonal_db_spl_1m, std::isfinite(tonal_db_spl_1m));
-  DOASLAM_CHECK_OPTION("RobotNoiseOptions", rolling_db_spl_1m, std::isfinite(rolling_db_spl_1m));
-  DOASLAM_CHECK_OPTION("RobotNoiseOptions", fan_db_spl_1m, std::isfinite(fan_db_spl_1m));
+  // levels up to a jet engine's at 1 m: louder ones leave the level model's float range
+  DOASLAM_CHECK_RANGE("RobotNoiseOptions", tonal_db_spl_1m, -100.0, 160.0);
+  DOASLAM_CHECK_RANGE("RobotNoiseOptions", rolling_db_spl_1m, -100.0, 160.0);
+  DOASLAM_CHECK_RANGE("RobotNoiseOptions", fan_db_spl_1m, -100.0, 160.0);
   DOASLAM_CHECK_OPTION("RobotNoiseOptions", jitter_corr, jitter_corr >= 0.0 && jitter_corr < 1.0);
 }
 

@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 
+#include "doaslam/audio/audio_signal.hpp"
 #include "doaslam/error.hpp"
 
 namespace doaslam::sim {
@@ -31,11 +32,12 @@ double RmsDbfs(const Eigen::Ref<const Eigen::VectorXf>& x) {
 }
 
 void SensorOptions::Validate() const {
-  DOASLAM_CHECK_OPTION("SensorOptions", dbfs_at_94_db_spl, std::isfinite(dbfs_at_94_db_spl));
-  DOASLAM_CHECK_OPTION("SensorOptions", self_noise_db_spl, std::isfinite(self_noise_db_spl));
-  DOASLAM_CHECK_OPTION(
-      "SensorOptions", output_rate_hz,
-      output_rate_hz == 0.0 || (std::isfinite(output_rate_hz) && output_rate_hz > 0.0));
+  // sensitivities of real microphones lie far inside these; the level model is in dB
+  DOASLAM_CHECK_RANGE("SensorOptions", dbfs_at_94_db_spl, -200.0, 94.0);
+  DOASLAM_CHECK_RANGE("SensorOptions", self_noise_db_spl, -100.0, 200.0);
+  if (output_rate_hz != 0.0) {  // 0 keeps the input rate
+    DOASLAM_CHECK_RANGE("SensorOptions", output_rate_hz, kMinSampleRate_hz, kMaxSampleRate_hz);
+  }
 }
 
 double FullScalePerPascal(const SensorOptions& options) {
@@ -70,7 +72,11 @@ SensorOutput Digitize(const AudioSignal& pressure_pa, const SensorOptions& optio
   out.signal.samples = out.signal.samples.cwiseMax(-1.0f).cwiseMin(1.0f);
   // host-side rate conversion, e.g. 48 kHz → 16 kHz
   if (options.output_rate_hz > 0.0 && out.signal.NumFrames() > 0) {
-    out.signal = Resample(out.signal, options.output_rate_hz);
+    try {
+      out.signal = Resample(out.signal, options.output_rate_hz);
+    } catch (const InputError& e) {
+      throw InputError("SensorOptions::output_rate_hz: " + std::string(e.what()));
+    }
   }
   return out;
 }

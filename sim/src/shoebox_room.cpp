@@ -47,9 +47,9 @@ double ShoeboxRoom::WallArea_m2(int w) const {
 
 void ShoeboxRoom::Validate() const {
   for (int a = 0; a < 3; ++a) {
-    if (!(std::isfinite(size_m[a]) && size_m[a] > 0.0)) {
+    if (!(size_m[a] > 0.0 && size_m[a] <= 1000.0)) {
       throw ConfigError("ShoeboxRoom::size_m = " + Point(size_m) +
-                        "; violated: every side finite and > 0 m");
+                        "; violated: every side > 0 and <= 1000 m");
     }
   }
   for (std::size_t w = 0; w < 6; ++w) {
@@ -59,7 +59,8 @@ void ShoeboxRoom::Validate() const {
                         "; violated: 0 <= beta < 1");
     }
   }
-  DOASLAM_CHECK_OPTION("ShoeboxRoom", c_mps, std::isfinite(c_mps) && c_mps > 0.0);
+  // from sound in gases to sound in water
+  DOASLAM_CHECK_RANGE("ShoeboxRoom", c_mps, 100.0, 2000.0);
 }
 
 void CheckInsideRoom(const ShoeboxRoom& room, const Eigen::Vector3d& p_m, const std::string& what) {

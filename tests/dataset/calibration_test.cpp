@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <limits>
 
 #include "doaslam/error.hpp"
 #include "support/expect_error.hpp"
@@ -54,6 +55,25 @@ TEST(Calibration, WritingANonRigidCamFromArrayIsRefused) {
   c.cam_from_array = AzureKinectCamFromArray();
   c.cam_from_array.linear() = -c.cam_from_array.linear();  // a reflection: det = -1
   ExpectErrorContaining<ConfigError>([&] { c.Validate(); }, {"cam_from_array"});
+  // a NaN translation would be written as "nan", which the reader then refuses
+  c.cam_from_array = AzureKinectCamFromArray();
+  c.cam_from_array.translation().x() = std::numeric_limits<double>::quiet_NaN();
+  ExpectErrorContaining<ConfigError>(
+      [&] { WriteCalibration(dir.Path() / "calibration.yaml", c); },
+      {"cam_from_array is not a rigid transform (finite,"});
+  EXPECT_FALSE(std::filesystem::exists(dir.Path() / "calibration.yaml"));
+}
+
+// below one unit per metre a 16-bit depth image cannot hold a depth in metres (1e-40 turned every
+// depth into inf)
+TEST(Calibration, DepthScaleOutsideWhat16BitDepthCanHoldIsRefused) {
+  Calibration c = FullCalibration();
+  for (double scale : {1e-40, 0.5, 1e7}) {
+    c.depth_scale = scale;
+    ExpectErrorContaining<ConfigError>([&] { c.Validate(); }, {"Calibration::depth_scale = "});
+  }
+  c.depth_scale = 5000.0;
+  EXPECT_NO_THROW(c.Validate());
 }
 
 TEST(Calibration, BuiltinArrayByNameAndDefaults) {

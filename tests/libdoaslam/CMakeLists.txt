@@ -16,6 +16,7 @@ doaslam_add_test(MODULE core
     fusion/source_surface_test.cpp
     fusion/zone_masker_test.cpp
     geometry/pinhole_camera_test.cpp
+    option_bounds_test.cpp
     vo/local_ba_test.cpp
     vo/local_map_test.cpp
     vo/orb_extractor_test.cpp

@@ -5,6 +5,7 @@ doaslam_add_test(MODULE sim
     depth_noise_test.cpp
     diffuse_noise_test.cpp
     noise_test.cpp
+    option_bounds_test.cpp
     planar_motion_test.cpp
     rir_test.cpp
     robot_noise_test.cpp

@@ -389,7 +389,7 @@ TEST(ArraySynthesis, BadInputNamesWhatAndWhere) {
        "inside the room"});
   ExpectErrorContaining<ConfigError>(
       [&] { SynthesizeArray(room, TwoMicArray(), array, {}, 0.0, 800, {.fs_hz = 0.0}); },
-      {"SynthesisOptions::fs_hz = 0", "violated: std::isfinite(fs_hz) && fs_hz >= 250.0"});
+      {"SynthesisOptions::fs_hz = 0", "violated: 250 <= fs_hz <= 384000"});
 }
 
 }  // namespace

@@ -109,7 +109,7 @@ TEST(DiffuseNoise, SeededAndScaled) {
   ExpectErrorContaining<ConfigError>(
       [&] { DiffuseNoise(array, 100, {.segment_samples = 7}); },
       {"DiffuseNoiseOptions::segment_samples = 7",
-       "violated: segment_samples >= 16 && segment_samples % 2 == 0"});
+       "violated: segment_samples >= 16 && segment_samples <= (1 << 20) &&"});
   ExpectErrorContaining<InputError>(
       [] { ParseDiffuseField("planar"); },
       {"diffuse field 'planar' is unknown", "(known: spherical, cylindrical)"});

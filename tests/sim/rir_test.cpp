@@ -328,13 +328,13 @@ TEST(Rir, BadInputNamesParameterAndValue) {
                                     {"source = (nan, 1, 1)", outside});
   ExpectErrorContaining<ConfigError>(
       [&] { ComputeRir(room, src, TwoMics(), {.fs_hz = 0.0}); },
-      {"RirOptions::fs_hz = 0", "violated: std::isfinite(fs_hz) && fs_hz >= 250.0"});
+      {"RirOptions::fs_hz = 0", "violated: 250 <= fs_hz <= 384000"});
   ExpectErrorContaining<ConfigError>(
       [&] { ComputeRir(room, src, TwoMics(), {.fs_hz = nan}); },
-      {"RirOptions::fs_hz = nan", "violated: std::isfinite(fs_hz) && fs_hz >= 250.0"});
+      {"RirOptions::fs_hz = nan", "violated: 250 <= fs_hz <= 384000"});
   ExpectErrorContaining<ConfigError>(
       [&] { ComputeRir(room, src, TwoMics(), {.fs_hz = 200.0}); },
-      {"RirOptions::fs_hz = 200", "violated: std::isfinite(fs_hz) && fs_hz >= 250.0"});
+      {"RirOptions::fs_hz = 200", "violated: 250 <= fs_hz <= 384000"});
   ExpectErrorContaining<InputError>(
       [&] { ComputeRir(room, TwoMics().col(1), TwoMics()); },
       {"source = (2.54, 1.8, 1.25) m is at microphone 1 = (2.54, 1.8, 1.25) m",

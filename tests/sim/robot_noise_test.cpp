@@ -67,7 +67,7 @@ TEST(RobotNoise, SpeedProfileAndBadInput) {
         RobotNoise(Eigen::VectorXd::Ones(10),
                    {.tonal_db_spl_1m = std::numeric_limits<double>::infinity()});
       },
-      {"RobotNoiseOptions::tonal_db_spl_1m = inf", "violated: std::isfinite(tonal_db_spl_1m)"});
+      {"RobotNoiseOptions::tonal_db_spl_1m = inf", "violated: -100 <= tonal_db_spl_1m <= 160"});
   ExpectErrorContaining<InputError>(
       [] { RobotNoisePreset(dataset::SoundProfile::kSilent); },
       {"RobotNoisePreset: a silent robot makes no noise"});

@@ -78,7 +78,7 @@ TEST(SensorModel, DecimationTo16kHzPassesTheBandAndRejectsAliases) {
   ExpectErrorContaining<ConfigError>(
       [&] { Digitize(TonePa(94.0, 1000.0, fs_in, 100), {.output_rate_hz = -16000.0}); },
       {"SensorOptions::output_rate_hz = -16000",
-       "violated: output_rate_hz == 0.0 || (std::isfinite(output_rate_hz) && output_rate_hz > 0.0)"});
+       "violated: 250 <= output_rate_hz <= 384000"});
 }
 
 TEST(SensorModel, SeededNoiseAndBadInput) {
@@ -93,7 +93,7 @@ TEST(SensorModel, SeededNoiseAndBadInput) {
                                     {"Digitize", "the pressure signal has a non-finite sample"});
   ExpectErrorContaining<ConfigError>(
       [&] { Digitize(silence, {.dbfs_at_94_db_spl = std::nan("")}); },
-      {"SensorOptions::dbfs_at_94_db_spl = nan", "violated: std::isfinite(dbfs_at_94_db_spl)"});
+      {"SensorOptions::dbfs_at_94_db_spl = nan", "violated: -200 <= dbfs_at_94_db_spl <= 94"});
 }
 
 }  // namespace

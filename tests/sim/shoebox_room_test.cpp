@@ -61,11 +61,11 @@ TEST(ShoeboxRoom, ValidateNamesField) {
   room.size_m.y() = std::numeric_limits<double>::quiet_NaN();
   ExpectErrorContaining<ConfigError>(
       [&] { room.Validate(); },
-      {"ShoeboxRoom::size_m = (6, nan, 3)", "violated: every side finite and > 0 m"});
+      {"ShoeboxRoom::size_m = (6, nan, 3)", "violated: every side > 0 and <= 1000 m"});
   room = ShoeboxRoom{.c_mps = 0.0};
   ExpectErrorContaining<ConfigError>(
       [&] { room.Validate(); },
-      {"ShoeboxRoom::c_mps = 0", "violated: std::isfinite(c_mps) && c_mps > 0.0"});
+      {"ShoeboxRoom::c_mps = 0", "violated: 100 <= c_mps <= 2000"});
 }
 
 TEST(ShoeboxRoom, OutsidePointNamesWhat) {

@@ -62,6 +62,21 @@ std::string ValueToString(const T& value) {
     }                                                                               \
   } while (false)
 
+/// Range check for Validate(): throws ConfigError("<Struct>::<field> = <value>; violated: <lo> <=
+/// <field> <= <hi>") with the bounds' values (NaN is outside every range).
+#define DOASLAM_CHECK_RANGE(owner, field, lo, hi)                                   \
+  do {                                                                              \
+    if (!((field) >= (lo) && (field) <= (hi))) {                                    \
+      throw ::doaslam::ConfigError(std::string(owner) + "::" #field " = " +         \
+                                       ::doaslam::detail::ValueToString(field) +    \
+                                       "; violated: " +                             \
+                                       ::doaslam::detail::ValueToString(lo) +       \
+                                       " <= " #field " <= " +                       \
+                                       ::doaslam::detail::ValueToString(hi),        \
+                                   #field);                                         \
+    }                                                                               \
+  } while (false)
+
 /// Option check for Validate(): throws ConfigError("<Struct>::<field> = <value>; violated: <expr>").
 #define DOASLAM_CHECK_OPTION(owner, field, expr)                                    \
   do {                                                                              \

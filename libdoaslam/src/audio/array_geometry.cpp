@@ -13,8 +13,10 @@ void ArrayGeometry::Validate() const {
     throw ConfigError("ArrayGeometry '" + name + "' has " + std::to_string(mic_positions_m.cols()) +
                       " microphone(s); at least 2 are needed");
   }
-  if (!mic_positions_m.allFinite()) {
-    throw ConfigError("ArrayGeometry '" + name + "' has a non-finite microphone coordinate");
+  // an array, not a network of distant microphones: the far-field model needs that
+  if (!mic_positions_m.allFinite() || mic_positions_m.cwiseAbs().maxCoeff() > 10.0) {
+    throw ConfigError("ArrayGeometry '" + name +
+                      "' has a microphone coordinate that is not finite or beyond 10 m");
   }
   for (Eigen::Index i = 0; i < mic_positions_m.cols(); ++i) {
     for (Eigen::Index j = i + 1; j < mic_positions_m.cols(); ++j) {

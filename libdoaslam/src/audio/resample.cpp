@@ -12,19 +12,26 @@ namespace doaslam {
 
 AudioSignal Resample(const AudioSignal& in, double target_rate_hz) {
   if (!std::isfinite(target_rate_hz) || target_rate_hz <= 0.0) {
-    throw InputError("Resample: target_rate_hz = " + std::to_string(target_rate_hz) +
+    throw InputError("Resample: target_rate_hz = " + detail::ValueToString(target_rate_hz) +
                      "; expected a positive rate");
   }
   if (!std::isfinite(in.sample_rate_hz) || in.sample_rate_hz <= 0.0) {
-    throw InputError("Resample: input sample_rate_hz = " + std::to_string(in.sample_rate_hz) +
+    throw InputError("Resample: input sample_rate_hz = " +
+                     detail::ValueToString(in.sample_rate_hz) +
                      "; expected a positive rate");
+  }
+  // libsamplerate converts by a factor of at most 256 either way
+  const double ratio = target_rate_hz / in.sample_rate_hz;
+  if (!(ratio >= 1.0 / 256.0 && ratio <= 256.0)) {
+    throw InputError("Resample: " + detail::ValueToString(in.sample_rate_hz) + " Hz to " +
+                     detail::ValueToString(target_rate_hz) +
+                     " Hz is a factor beyond 256, the most libsamplerate converts by");
   }
   if (in.NumFrames() == 0 || in.NumChannels() == 0) {
     throw InputError("Resample: the input signal is empty");
   }
   if (target_rate_hz == in.sample_rate_hz) return in;
 
-  const double ratio = target_rate_hz / in.sample_rate_hz;
   const auto out_frames = static_cast<Eigen::Index>(std::ceil(static_cast<double>(in.NumFrames()) * ratio));
   AudioSignal out{.sample_rate_hz = target_rate_hz,
                   .samples = Eigen::MatrixXf::Zero(in.NumChannels(), out_frames + 1)};

@@ -6,15 +6,17 @@
 #include <numbers>
 #include <string>
 
+#include "doaslam/audio/audio_signal.hpp"
 #include "doaslam/error.hpp"
 
 namespace doaslam {
 
 void StftOptions::Validate() const {
   const char* owner = "StftOptions";
-  DOASLAM_CHECK_OPTION(owner, sample_rate_hz, std::isfinite(sample_rate_hz) && sample_rate_hz > 0);
-  DOASLAM_CHECK_OPTION(owner, frame_samples, frame_samples >= 4 && frame_samples % 2 == 0);
-  DOASLAM_CHECK_OPTION(owner, hop_samples, hop_samples >= 1 && hop_samples <= frame_samples);
+  DOASLAM_CHECK_RANGE(owner, sample_rate_hz, kMinSampleRate_hz, kMaxSampleRate_hz);
+  DOASLAM_CHECK_OPTION(owner, frame_samples,
+                       frame_samples >= 4 && frame_samples <= 65536 && frame_samples % 2 == 0);
+  DOASLAM_CHECK_RANGE(owner, hop_samples, 1, frame_samples);
   DOASLAM_CHECK_OPTION(owner, first_bin, first_bin >= 1);
   DOASLAM_CHECK_OPTION(owner, last_bin, last_bin >= first_bin && last_bin < frame_samples / 2);
 }

@@ -11,9 +11,9 @@ namespace doaslam {
 
 void CandidateGridOptions::Validate() const {
   const char* owner = "CandidateGridOptions";
-  DOASLAM_CHECK_OPTION(owner, num_azimuths, num_azimuths >= 3);
-  DOASLAM_CHECK_OPTION(owner, speed_of_sound_mps,
-                       std::isfinite(speed_of_sound_mps) && speed_of_sound_mps > 0);
+  DOASLAM_CHECK_RANGE(owner, num_azimuths, 3, 3600);
+  // from sound in gases to sound in water
+  DOASLAM_CHECK_RANGE(owner, speed_of_sound_mps, 100, 2000);
 }
 
 double WrapAngle_rad(double angle_rad) {

@@ -44,13 +44,14 @@ CgmmUpdate ParseCgmmUpdate(const std::string& name) {
 
 void CgmmOptions::Validate() const {
   const char* owner = "CgmmOptions";
-  DOASLAM_CHECK_OPTION(owner, variance, std::isfinite(variance) && variance > 0);
+  // the likelihoods are floats: below 1e-6 exp(-d^2 / sigma^2) vanishes for every feature
+  DOASLAM_CHECK_RANGE(owner, variance, 1e-6, 1e6);
   DOASLAM_CHECK_OPTION(owner, step_size, std::isfinite(step_size) && step_size > 0);
   DOASLAM_CHECK_OPTION(owner, entropy_weight, std::isfinite(entropy_weight) && entropy_weight >= 0);
-  DOASLAM_CHECK_OPTION(owner, max_gain, max_gain > 1);
+  DOASLAM_CHECK_OPTION(owner, max_gain, max_gain > 1 && max_gain <= 1e6);
   DOASLAM_CHECK_OPTION(owner, smoothing, smoothing >= 0 && smoothing < 0.5);
   DOASLAM_CHECK_OPTION(owner, em_step, em_step > 0 && em_step <= 1);
-  DOASLAM_CHECK_OPTION(owner, decay, decay >= 0 && decay <= 1);
+  DOASLAM_CHECK_RANGE(owner, decay, 0, 1);
   DOASLAM_CHECK_OPTION(owner, share, share >= 0 && share < 1);
 }
 
@@ -92,10 +93,12 @@ void Cgmm::AccumulateResponsibilities(const DprtfFeatures& features) {
     }
     auto lik = lik_.leftCols(count);
     lik = lik.exp();
-    // 1 / mixture_n = 1 / sum_i w_i p(c_n|i); a vanished mixture contributes nothing
+    // 1 / mixture_n = 1 / sum_i w_i p(c_n|i); a vanished mixture (below the smallest normal
+    // float, whose inverse would overflow) contributes nothing
     auto inv_mixture = inv_mixture_.head(count);
     inv_mixture.matrix().noalias() = lik.matrix().transpose() * w_f_.matrix();
-    inv_mixture = (inv_mixture > 0.0f).select(inv_mixture.inverse(), 0.0f);
+    inv_mixture = (inv_mixture >= std::numeric_limits<float>::min())
+                      .select(inv_mixture.inverse(), 0.0f);
     acc_f_.matrix().noalias() += lik.matrix() * inv_mixture.matrix();
   }
   // EG needs sum_n p(c_n|i) / mixture_n, EM the posteriors w_i p(c_n|i) / mixture_n

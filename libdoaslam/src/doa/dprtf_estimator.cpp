@@ -23,15 +23,14 @@ std::complex<float> Divide(std::complex<float> a, std::complex<float> b) {
 
 void DprtfOptions::Validate() const {
   const char* owner = "DprtfOptions";
-  DOASLAM_CHECK_OPTION(owner, ctf_length, ctf_length >= 1);
+  DOASLAM_CHECK_RANGE(owner, ctf_length, 1, 256);
   DOASLAM_CHECK_OPTION(owner, beta, beta >= 0 && beta < 1);
   DOASLAM_CHECK_OPTION(owner, warmup_frames, warmup_frames >= 1);
   DOASLAM_CHECK_OPTION(owner, lambda, lambda > 0 && lambda <= 1);
-  DOASLAM_CHECK_OPTION(owner, min_window_frames, min_window_frames >= 1);
+  DOASLAM_CHECK_RANGE(owner, min_window_frames, 1, 100000);
   DOASLAM_CHECK_OPTION(owner, speech_threshold, speech_threshold >= noise_threshold);
   DOASLAM_CHECK_OPTION(owner, noise_threshold, noise_threshold >= 1);
-  DOASLAM_CHECK_OPTION(owner, min_speech_fraction,
-                       min_speech_fraction >= 0 && min_speech_fraction <= 1);
+  DOASLAM_CHECK_RANGE(owner, min_speech_fraction, 0, 1);
   DOASLAM_CHECK_OPTION(owner, diagonal_loading, diagonal_loading > 0 && diagonal_loading < 1);
   DOASLAM_CHECK_OPTION(owner, initial_r, initial_r > 0 && std::isfinite(initial_r));
   DOASLAM_CHECK_OPTION(owner, consistency_threshold,

@@ -13,8 +13,8 @@ namespace doaslam {
 
 void GccPhatOptions::Validate() const {
   const char* owner = "GccPhatOptions";
-  DOASLAM_CHECK_OPTION(owner, window_frames, window_frames >= 1);
-  DOASLAM_CHECK_OPTION(owner, interpolation, interpolation >= 1 && interpolation <= 64);
+  DOASLAM_CHECK_RANGE(owner, window_frames, 1, 10000);
+  DOASLAM_CHECK_RANGE(owner, interpolation, 1, 64);
 }
 
 GccPhatLocalizer::GccPhatLocalizer(const ArrayGeometry& array, const StftOptions& stft,

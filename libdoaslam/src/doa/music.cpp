@@ -12,7 +12,7 @@ namespace doaslam {
 
 void MusicOptions::Validate() const {
   const char* owner = "MusicOptions";
-  DOASLAM_CHECK_OPTION(owner, window_frames, window_frames >= 1);
+  DOASLAM_CHECK_RANGE(owner, window_frames, 1, 10000);
   DOASLAM_CHECK_OPTION(owner, num_sources, num_sources >= 1);
 }
 

@@ -13,7 +13,7 @@ namespace doaslam {
 void PeakOptions::Validate() const {
   const char* owner = "PeakOptions";
   DOASLAM_CHECK_OPTION(owner, min_weight, std::isfinite(min_weight) && min_weight >= 0);
-  DOASLAM_CHECK_OPTION(owner, max_peaks, max_peaks >= 1);
+  DOASLAM_CHECK_RANGE(owner, max_peaks, 1, 1000);
 }
 
 void PickPeaks(const Eigen::VectorXf& weights, const CandidateGrid& grid,

@@ -9,7 +9,7 @@
 namespace doaslam {
 
 void SrpPhatOptions::Validate() const {
-  DOASLAM_CHECK_OPTION("SrpPhatOptions", window_frames, window_frames >= 1);
+  DOASLAM_CHECK_RANGE("SrpPhatOptions", window_frames, 1, 10000);
 }
 
 SrpPhatLocalizer::SrpPhatLocalizer(const ArrayGeometry& array, const StftOptions& stft,

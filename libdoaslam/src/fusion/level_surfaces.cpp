@@ -151,8 +151,8 @@ void FloorOptions::Validate() const {
   DOASLAM_CHECK_OPTION(kOwner, min_share, min_share > 0 && min_share <= 1);
   DOASLAM_CHECK_OPTION(kOwner, min_below_m, min_below_m >= 0);
   DOASLAM_CHECK_OPTION(kOwner, max_below_share, max_below_share >= 0 && max_below_share < 1);
-  DOASLAM_CHECK_OPTION(kOwner, iterations, iterations >= 1);
-  DOASLAM_CHECK_OPTION(kOwner, pixel_step, pixel_step >= 1);
+  DOASLAM_CHECK_RANGE(kOwner, iterations, 1, 10000);
+  DOASLAM_CHECK_RANGE(kOwner, pixel_step, 1, 1024);
 }
 
 std::optional<FloorPlane> EstimateFloor(const cv::Mat& depth_m, const PinholeCamera& cam,

@@ -41,8 +41,8 @@ void PipelineOptions::Validate() const {
   constexpr const char* kOwner = "PipelineOptions";
   DOASLAM_CHECK_OPTION(kOwner, fixed_half_width_deg, fixed_half_width_deg > 0 && fixed_half_width_deg <= 90);
   DOASLAM_CHECK_OPTION(kOwner, audio_chunk_samples, audio_chunk_samples > 0);
-  DOASLAM_CHECK_OPTION(kOwner, queue_frames, queue_frames >= 2);
-  DOASLAM_CHECK_OPTION(kOwner, doa_warmup_s, doa_warmup_s >= 0 && doa_warmup_s <= 60);
+  DOASLAM_CHECK_RANGE(kOwner, queue_frames, 2, 65536);
+  DOASLAM_CHECK_RANGE(kOwner, doa_warmup_s, 0, 60);
 }
 
 FusionPipeline::FusionPipeline(const MethodSpec& method, const PinholeCamera& camera,

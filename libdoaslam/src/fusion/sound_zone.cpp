@@ -37,14 +37,14 @@ int GrowSteps(const Eigen::VectorXf& w, int peak, int step, int max_steps, doubl
 void SoundZoneOptions::Validate() const {
   constexpr const char* kOwner = "SoundZoneOptions";
   DOASLAM_CHECK_OPTION(kOwner, keep_fraction, keep_fraction > 0 && keep_fraction <= 1);
-  DOASLAM_CHECK_OPTION(kOwner, min_half_width_deg, min_half_width_deg >= 0 && min_half_width_deg <= 90);
-  DOASLAM_CHECK_OPTION(kOwner, max_half_width_deg,
-                       max_half_width_deg >= min_half_width_deg && max_half_width_deg <= 90);
+  DOASLAM_CHECK_RANGE(kOwner, min_half_width_deg, 0, 90);
+  DOASLAM_CHECK_RANGE(kOwner, max_half_width_deg, min_half_width_deg, 90);
 }
 
 void ZoneMaskOptions::Validate() const {
-  DOASLAM_CHECK_OPTION("ZoneMaskOptions", sample_step_deg, sample_step_deg > 0 && sample_step_deg <= 5);
-  DOASLAM_CHECK_OPTION("ZoneMaskOptions", dilate_px, dilate_px >= 0);
+  DOASLAM_CHECK_RANGE("ZoneMaskOptions", sample_step_deg, 0.01, 5);
+  // at most the widest image PinholeCamera takes
+  DOASLAM_CHECK_RANGE("ZoneMaskOptions", dilate_px, 0, 16384);
 }
 
 std::vector<SoundZone> ZonesFromWeights(const Eigen::VectorXd& azimuth_rad,

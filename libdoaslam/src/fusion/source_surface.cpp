@@ -47,7 +47,7 @@ void SourceSurfaceOptions::Validate() const {
   DOASLAM_CHECK_OPTION(kOwner, upright_ratio, upright_ratio > 0);
   DOASLAM_CHECK_OPTION(kOwner, min_above_floor_m, min_above_floor_m > 0);
   DOASLAM_CHECK_OPTION(kOwner, min_surface_px, min_surface_px >= 1);
-  DOASLAM_CHECK_OPTION(kOwner, pixel_step, pixel_step >= 1);
+  DOASLAM_CHECK_RANGE(kOwner, pixel_step, 1, 1024);
 }
 
 std::optional<SourceSurface> FindSourceSurface(const cv::Mat& depth_m, const AzimuthProjector& projector,

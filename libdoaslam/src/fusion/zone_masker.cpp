@@ -46,7 +46,7 @@ void DepthRefineOptions::Validate() const {
   DOASLAM_CHECK_OPTION(kOwner, far_extent_m, far_extent_m >= 0);
   DOASLAM_CHECK_OPTION(kOwner, band_scale, band_scale >= 1);
   DOASLAM_CHECK_OPTION(kOwner, floor_margin_m, floor_margin_m > 0);
-  DOASLAM_CHECK_OPTION(kOwner, dilate_px, dilate_px >= 0);
+  DOASLAM_CHECK_RANGE(kOwner, dilate_px, 0, 256);
 }
 
 void ZoneMaskerOptions::Validate() const {

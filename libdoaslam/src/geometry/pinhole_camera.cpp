@@ -12,13 +12,17 @@ void PinholeCamera::Validate() const {
   constexpr const char* kOwner = "PinholeCamera";
   DOASLAM_CHECK_OPTION(kOwner, width, width > 0 && width <= 16384);
   DOASLAM_CHECK_OPTION(kOwner, height, height > 0 && height <= 16384);
-  DOASLAM_CHECK_OPTION(kOwner, fx, std::isfinite(fx) && fx > 0);
-  DOASLAM_CHECK_OPTION(kOwner, fy, std::isfinite(fy) && fy > 0);
-  DOASLAM_CHECK_OPTION(kOwner, cx, std::isfinite(cx));
-  DOASLAM_CHECK_OPTION(kOwner, cy, std::isfinite(cy));
-  for (double k : distortion) {
-    if (!std::isfinite(k)) {
-      throw ConfigError("PinholeCamera::distortion has a non-finite coefficient");
+  // focal lengths from a fisheye-wide 1 px to a telescope's 1e6 px; the principal point within
+  // an image's size of the image
+  DOASLAM_CHECK_RANGE(kOwner, fx, 1, 1e6);
+  DOASLAM_CHECK_RANGE(kOwner, fy, 1, 1e6);
+  DOASLAM_CHECK_RANGE(kOwner, cx, -width, 2.0 * width);
+  DOASLAM_CHECK_RANGE(kOwner, cy, -height, 2.0 * height);
+  for (std::size_t i = 0; i < distortion.size(); ++i) {
+    if (!(std::abs(distortion[i]) <= 100.0)) {
+      throw ConfigError("PinholeCamera::distortion[" + std::to_string(i) + "] = " +
+                        ::doaslam::detail::ValueToString(distortion[i]) +
+                        "; violated: finite and |k| <= 100");
     }
   }
 }

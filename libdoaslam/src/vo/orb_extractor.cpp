@@ -56,12 +56,12 @@ void OrbOptions::Validate() const {
   constexpr const char* kOwner = "OrbOptions";
   DOASLAM_CHECK_OPTION(kOwner, num_features, num_features > 0 && num_features <= 100000);
   DOASLAM_CHECK_OPTION(kOwner, scale_factor, scale_factor > 1.0 && scale_factor <= 4.0);
-  DOASLAM_CHECK_OPTION(kOwner, num_levels, num_levels >= 1 && num_levels <= 16);
+  DOASLAM_CHECK_RANGE(kOwner, num_levels, 1, 16);
   DOASLAM_CHECK_OPTION(kOwner, initial_fast_threshold,
                        initial_fast_threshold > 0 && initial_fast_threshold < 255);
   DOASLAM_CHECK_OPTION(kOwner, min_fast_threshold,
                        min_fast_threshold > 0 && min_fast_threshold <= initial_fast_threshold);
-  DOASLAM_CHECK_OPTION(kOwner, cell_size_px, cell_size_px >= 8 && cell_size_px <= 512);
+  DOASLAM_CHECK_RANGE(kOwner, cell_size_px, 8, 512);
 }
 
 OrbExtractor::OrbExtractor(const OrbOptions& options) : options_(options) {

@@ -13,8 +13,7 @@
 namespace doaslam::vo {
 
 void ProjectionMatchOptions::Validate() const {
-  DOASLAM_CHECK_OPTION("ProjectionMatchOptions", max_distance,
-                       max_distance >= 0 && max_distance <= 256);
+  DOASLAM_CHECK_RANGE("ProjectionMatchOptions", max_distance, 0, 256);
   DOASLAM_CHECK_OPTION("ProjectionMatchOptions", ratio, ratio > 0.0 && ratio <= 1.0);
   DOASLAM_CHECK_OPTION("ProjectionMatchOptions", levels_below, levels_below >= 0);
   DOASLAM_CHECK_OPTION("ProjectionMatchOptions", levels_above, levels_above >= 0);

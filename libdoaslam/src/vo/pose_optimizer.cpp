@@ -34,8 +34,8 @@ void ApplyUpdate(const Eigen::Matrix<double, 6, 1>& dx, Eigen::Isometry3d& T) {
 
 void PoseOptimizerOptions::Validate() const {
   constexpr const char* kOwner = "PoseOptimizerOptions";
-  DOASLAM_CHECK_OPTION(kOwner, rounds, rounds >= 1);
-  DOASLAM_CHECK_OPTION(kOwner, iterations_per_round, iterations_per_round >= 1);
+  DOASLAM_CHECK_RANGE(kOwner, rounds, 1, 100);
+  DOASLAM_CHECK_RANGE(kOwner, iterations_per_round, 1, 1000);
   DOASLAM_CHECK_OPTION(kOwner, chi2_mono, chi2_mono > 0);
   DOASLAM_CHECK_OPTION(kOwner, chi2_stereo, chi2_stereo > 0);
   DOASLAM_CHECK_OPTION(kOwner, robust_rounds, robust_rounds >= 0);

@@ -53,9 +53,7 @@ void RgbdOdometryOptions::Validate() const {
   DOASLAM_CHECK_OPTION(kOwner, ba.fixed_keyframes,
                        !local_ba || ba.fixed_keyframes < keyframe_window);
   DOASLAM_CHECK_OPTION(kOwner, max_frames_between_keyframes, max_frames_between_keyframes >= 1);
-  DOASLAM_CHECK_OPTION(kOwner, min_frames_between_keyframes,
-                       min_frames_between_keyframes >= 0 &&
-                           min_frames_between_keyframes <= max_frames_between_keyframes);
+  DOASLAM_CHECK_RANGE(kOwner, min_frames_between_keyframes, 0, max_frames_between_keyframes);
   DOASLAM_CHECK_OPTION(kOwner, keyframe_inlier_ratio,
                        keyframe_inlier_ratio > 0 && keyframe_inlier_ratio <= 1);
   DOASLAM_CHECK_OPTION(kOwner, min_new_points, min_new_points >= 0);

@@ -49,9 +49,15 @@ TEST(Resample, DecimatesWithoutAliasing) {
 TEST(Resample, RejectsBadRatesAndEmptySignals) {
   AudioSignal in{.sample_rate_hz = 16000.0, .samples = Eigen::MatrixXf::Zero(1, 10)};
   ExpectErrorContaining<InputError>([&] { Resample(in, 0.0); },
-                                    {"Resample: target_rate_hz = 0.000000", "expected a positive rate"});
+                                    {"Resample: target_rate_hz = 0;", "expected a positive rate"});
   ExpectErrorContaining<InputError>([&] { Resample(in, std::nan("")); },
                                     {"Resample: target_rate_hz = nan", "expected a positive rate"});
+  // libsamplerate's limit, named with both rates (its own message names neither)
+  ExpectErrorContaining<InputError>(
+      [&] { Resample(in, 16000.0 / 257.0); },
+      {"Resample: 16000 Hz to 62.2568 Hz is a factor beyond 256, the most libsamplerate converts "
+       "by"});
+  EXPECT_EQ(Resample(in, 16000.0 / 250.0).sample_rate_hz, 64.0);
   AudioSignal empty{.sample_rate_hz = 16000.0, .samples = Eigen::MatrixXf(1, 0)};
   ExpectErrorContaining<InputError>([&] { Resample(empty, 8000.0); },
                                     {"Resample: the input signal is empty"});

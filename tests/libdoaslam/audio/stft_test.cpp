@@ -95,7 +95,7 @@ TEST(Stft, RejectsBadOptions) {
   ExpectErrorContaining<ConfigError>(
       [&] { Stft(7, hop); },
       {"StftOptions::hop_samples = 300",
-       "violated: hop_samples >= 1 && hop_samples <= frame_samples"});
+       "violated: 1 <= hop_samples <= 256"});
   ExpectErrorContaining<InputError>([] { Stft(0, StftOptions{}); },
                                     {"Stft: 0 channels; at least 1 is needed"});
 }

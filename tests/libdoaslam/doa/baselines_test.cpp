@@ -71,7 +71,7 @@ TEST(MakeDoaLocalizer, RejectsBadOptionsAndGeometry) {
   options.cgmm.variance = -0.1;
   ExpectErrorContaining<ConfigError>(
       [&] { MakeDoaLocalizer(AzureKinectArray(), options); },
-      {"CgmmOptions::variance = -0.1", "violated: std::isfinite(variance) && variance > 0"});
+      {"CgmmOptions::variance = -0.1", "violated: 1e-06 <= variance <= 1e+06"});
   const ArrayGeometry one{.name = "mono", .mic_positions_m = Eigen::Matrix3Xd::Zero(3, 1)};
   ExpectErrorContaining<ConfigError>([&] { MakeDoaLocalizer(one, DoaOptions{}); },
                                      {"ArrayGeometry 'mono' has 1 microphone(s)", "at least 2 are needed"});

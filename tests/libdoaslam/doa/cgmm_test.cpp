@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -144,6 +145,20 @@ TEST(Cgmm, FoldsFeaturesAboveOneHalf) {
   EXPECT_TRUE(loud.Weights().isApprox(quiet.Weights(), 1e-5));
 }
 
+// With the smallest variance taken, 1e-6, features 0.0098 from their template have likelihoods
+// exp(-96) = 2e-42, below the smallest normal float: their mixture's inverse would overflow to inf
+// and turn every weight into NaN. They count as vanished instead, for every rule.
+TEST_P(CgmmUpdateTest, LikelihoodsBelowTheFloatRangeVanishInsteadOfOverflowing) {
+  const Templates t;
+  Cgmm cgmm(t.re, t.im, {.variance = 1e-6, .update = GetParam()});
+  DprtfFeatures f = t.Of(7);
+  for (auto& c : f.value) c *= 1.0f - 0.0196f;  // modulus 0.49: 0.0098 from the template
+  for (int k = 0; k < 5; ++k) cgmm.Update(f);
+  EXPECT_TRUE(cgmm.Weights().allFinite()) << cgmm.Weights().transpose();
+  EXPECT_NEAR(cgmm.Weights().sum(), 1.0, 1e-9);
+  EXPECT_GE(cgmm.Weights().minCoeff(), 0.0);
+}
+
 TEST(Cgmm, ParseAndBadOptions) {
   EXPECT_EQ(ParseCgmmUpdate(ToString(CgmmUpdate::kRecursiveEm)), CgmmUpdate::kRecursiveEm);
   EXPECT_EQ(ParseCgmmUpdate("bin-em"), CgmmUpdate::kBinRecursiveEm);
@@ -152,7 +167,12 @@ TEST(Cgmm, ParseAndBadOptions) {
                                     {"unknown CGMM update 'vem'", "(known: eg, recursive-em, bin-em)"});
   ExpectErrorContaining<ConfigError>(
       [] { CgmmOptions{.variance = -0.1}.Validate(); },
-      {"CgmmOptions::variance = -0.1", "violated: std::isfinite(variance) && variance > 0"});
+      {"CgmmOptions::variance = -0.1", "violated: 1e-06 <= variance <= 1e+06"});
+  ExpectErrorContaining<ConfigError>([] { CgmmOptions{.variance = 1e-7}.Validate(); },
+                                     {"CgmmOptions::variance = 1e-07"});
+  ExpectErrorContaining<ConfigError>(
+      [] { CgmmOptions{.max_gain = std::numeric_limits<double>::infinity()}.Validate(); },
+      {"CgmmOptions::max_gain = inf", "violated: max_gain > 1 && max_gain <= 1e6"});
 }
 
 }  // namespace

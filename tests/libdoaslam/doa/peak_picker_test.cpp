@@ -97,7 +97,8 @@ TEST(PickPeaks, MaxPeaksRaisesThreshold) {
   PickPeaks(w, grid, {.min_weight = 0.04, .max_peaks = 1}, peaks);
   EXPECT_TRUE(peaks.empty());
   ExpectErrorContaining<ConfigError>([] { PeakOptions{.max_peaks = 0}.Validate(); },
-                                     {"PeakOptions::max_peaks = 0", "violated: max_peaks >= 1"});
+                                     {"PeakOptions::max_peaks = 0",
+                                      "violated: 1 <= max_peaks <= 1000"});
 }
 
 }  // namespace

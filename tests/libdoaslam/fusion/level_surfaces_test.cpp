@@ -70,7 +70,8 @@ TEST(EstimateFloor, NoFloorWithoutLevelPixelsOrWithPointsBelowIt) {
   EXPECT_FALSE(FloorOf(depth).has_value());
   const PinholeCamera cam = BoxScene::Camera();
   ExpectErrorContaining<ConfigError>([&] { EstimateFloor(depth, cam, {.iterations = 0}); },
-                                     {"FloorOptions::iterations = 0", "violated: iterations >= 1"});
+                                     {"FloorOptions::iterations = 0",
+                                      "violated: 1 <= iterations <= 10000"});
 }
 
 TEST(FloorPlane, HeightMapIsTheHeightOfEachPixelsPoint) {

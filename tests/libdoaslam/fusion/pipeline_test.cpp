@@ -145,7 +145,7 @@ TEST(FusionPipeline, DoaMethodsStartTheOdometryAfterTheLocalisersWarmUp) {
   options.doa_warmup_s = -0.1;
   ExpectErrorContaining<ConfigError>(
       [&] { RunMethod("doaslam", options); },
-      {"PipelineOptions::doa_warmup_s = -0.1", "violated: doa_warmup_s >= 0 && doa_warmup_s <= 60"});
+      {"PipelineOptions::doa_warmup_s = -0.1", "violated: 0 <= doa_warmup_s <= 60"});
 }
 
 TEST(FusionPipeline, FixedZonesHaveTheConfiguredWidth) {

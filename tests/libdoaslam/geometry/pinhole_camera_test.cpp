@@ -25,7 +25,7 @@ TEST(PinholeCamera, ValidateNamesFieldAndRule) {
   PinholeCamera cam;
   cam.fx = -1.0;
   ExpectErrorContaining<ConfigError>([&] { cam.Validate(); },
-                                     {"PinholeCamera::fx = -1; violated: std::isfinite(fx) && fx > 0"});
+                                     {"PinholeCamera::fx = -1; violated: 1 <= fx <= 1e+06"});
 }
 
 }  // namespace

@@ -222,7 +222,7 @@ TEST(OrbExtractor, DeterministicAndValidated) {
   EXPECT_EQ(cv::norm(f1.descriptors, f2.descriptors, cv::NORM_HAMMING), 0.0);
   ExpectErrorContaining<ConfigError>(
       [] { OrbExtractor(OrbOptions{.num_levels = 0}); },
-      {"OrbOptions::num_levels = 0", "violated: num_levels >= 1 && num_levels <= 16"});
+      {"OrbOptions::num_levels = 0", "violated: 1 <= num_levels <= 16"});
   ExpectErrorContaining<InputError>(
       [&] { extractor.Extract(cv::Mat(480, 640, CV_8UC3)); },
       {"OrbExtractor::Extract: the image must be a non-empty CV_8UC1 image"});

@@ -79,7 +79,8 @@ TEST(PoseOptimizer, TooFewObservationsReturnTheInitialPose) {
 
 TEST(PoseOptimizer, InvalidOptionsNameTheField) {
   ExpectErrorContaining<ConfigError>([] { PoseOptimizerOptions{.rounds = 0}.Validate(); },
-                                     {"PoseOptimizerOptions::rounds = 0", "violated: rounds >= 1"});
+                                     {"PoseOptimizerOptions::rounds = 0",
+                                      "violated: 1 <= rounds <= 100"});
 }
 
 }  // namespace

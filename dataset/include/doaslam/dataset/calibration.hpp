@@ -20,16 +20,23 @@ struct AudioFormat {
   bool operator==(const AudioFormat&) const = default;
 };
 
+/// Depth PNG units per metre: TUM's 5000 and millimetres' 1000 lie well inside; below one unit
+/// per metre a depth is not resolved to the metre, above 1e6 16-bit depth ends at 6.5 cm.
+inline constexpr double kMinDepthScale = 1.0;
+inline constexpr double kMaxDepthScale = 1e6;
+
 /// Contents of calibration.yaml.
 struct Calibration {
   PinholeCamera camera;                 // colour camera; depth is registered to it
-  double depth_scale = 5000.0;          // depth PNG value per metre
+  double depth_scale = 5000.0;          // depth PNG value per metre, in [kMin, kMaxDepthScale]
   std::optional<AudioFormat> audio;     // present when the sequence has audio
   std::optional<ArrayGeometry> array;   // microphone array in its own frame
   Eigen::Isometry3d cam_from_array = AzureKinectCamFromArray();  // T_cam_array
 
   /// Throws ConfigError for impossible values (via PinholeCamera/ArrayGeometry::Validate), a
-  /// non-positive depth scale, a channel count that differs from the array, or a non-rigid T.
+  /// depth scale outside [kMinDepthScale, kMaxDepthScale], an audio rate outside
+  /// [kMinSampleRate_hz, kMaxSampleRate_hz], a channel count that differs from the array, or a
+  /// non-rigid or non-finite T.
   void Validate() const;
 };
 

@@ -6,6 +6,11 @@
 
 namespace doaslam {
 
+/// Sample rates the toolkit takes: from the 250 Hz at which the simulator's 8 ms windowed sinc
+/// keeps two taps (ALGORITHMS.md §7.2) to 384 kHz, the highest rate of audio interfaces.
+inline constexpr double kMinSampleRate_hz = 250.0;
+inline constexpr double kMaxSampleRate_hz = 384000.0;
+
 /// Multichannel audio. `samples` is channels x frames, column-major, so its memory is interleaved
 /// (frame 0 of every channel, then frame 1, ...), the layout libsndfile and libsamplerate use.
 struct AudioSignal {
@@ -18,7 +23,8 @@ struct AudioSignal {
 };
 
 /// Converts `in` to `target_rate_hz` with libsamplerate's best sinc converter.
-/// Throws InputError for a non-positive or non-finite rate or an empty signal.
+/// Throws InputError for a non-positive or non-finite rate, a conversion by more than a factor of
+/// 256 either way (libsamplerate's limit) or an empty signal.
 AudioSignal Resample(const AudioSignal& in, double target_rate_hz);
 
 }  // namespace doaslam
