@@ -19,6 +19,7 @@ namespace doaslam::sim {
 namespace {
 
 constexpr double kStep_s = 0.05;
+constexpr double kMaxWaitingShare = 0.25;  // of a random walk's time, before it is reported
 
 std::string Fixed(double x, int digits) {
   char text[32];
@@ -155,12 +156,12 @@ std::vector<std::string> CheckBodiesApart(const dataset::Scenario& s,
       }
     }
   }
-  std::vector<std::string> crossings;
+  std::vector<std::string> warnings;
   for (std::size_t i = 1; i < moving.size(); ++i) {
     for (std::size_t j = i + 1; j < moving.size(); ++j) {
       const Crossing& c = crossing[i * moving.size() + j];
       if (c.episodes == 0) continue;
-      crossings.push_back(*moving[i].where + moving[i].name + " and " + moving[j].name +
+      warnings.push_back(*moving[i].where + moving[i].name + " and " + moving[j].name +
                           " pass through each other at t = " + Fixed(c.start_s, 2) +
                           (c.end_s > c.start_s ? "–" + Fixed(c.end_s, 2) : std::string()) + " s" +
                           (c.episodes > 1 ? " and " + std::to_string(c.episodes - 1) +
@@ -170,23 +171,36 @@ std::vector<std::string> CheckBodiesApart(const dataset::Scenario& s,
                           " cm deep (robots are kinematic bodies)");
     }
   }
-  // a random walk with no free step waits at its start for the whole sequence
+  // a random walk with no free step waits at its start for the whole sequence (an error), one
+  // hemmed in by walls, clutter or bodies waits much of it (a warning)
   for (std::size_t i = 0; i < moving.size(); ++i) {
     const dataset::MotionSpec& spec = i == 0 ? s.rig.motion : s.robots[i - 1].motion;
-    if (spec.kind != dataset::MotionKind::kRandomWalk) continue;
+    if (spec.kind != dataset::MotionKind::kRandomWalk || n == 0) continue;
     const Eigen::Vector2d start_m = spec.waypoints.front().xy_m;
     bool moved = false;
-    for (long long k = 0; k <= n && !moved; ++k) {
+    long long waiting = 0;
+    Eigen::Vector2d last_m = start_m;
+    for (long long k = 1; k <= n; ++k) {
       const Eigen::Vector2d p_m = moving[i].motion->Position(static_cast<double>(k) * kStep_s);
-      moved = (p_m - start_m).norm() > 1e-3;  // the corner rounding leaves ~1e-16 m of noise
+      moved = moved || (p_m - start_m).norm() > 1e-3;  // the rounding leaves ~1e-16 m of noise
+      if ((p_m - last_m).norm() < 0.1 * spec.speed_mps * kStep_s) ++waiting;
+      last_m = p_m;
     }
+    const std::string room = " m around its footprint from the walls, the clutter and the other "
+                             "bodies";
     if (!moved) {
       throw InputError(spec.where + moving[i].name + " never leaves its start " + Point(start_m) +
-                       ": no step keeps clearance_m = " + Fixed(spec.clearance_m, 2) +
-                       " m around its footprint from the walls, the clutter and the other bodies");
+                       ": no step keeps clearance_m = " + Fixed(spec.clearance_m, 2) + room);
+    }
+    const double waiting_share = static_cast<double>(waiting) / static_cast<double>(n);
+    if (waiting_share > kMaxWaitingShare) {
+      warnings.push_back(spec.where + moving[i].name + " waits " +
+                          Fixed(100.0 * waiting_share, 0) +
+                          " % of the time: few steps keep clearance_m = " +
+                          Fixed(spec.clearance_m, 2) + room);
     }
   }
-  return crossings;
+  return warnings;
 }
 
 }  // namespace doaslam::sim

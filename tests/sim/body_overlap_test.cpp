@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "doaslam/error.hpp"
 
@@ -116,6 +118,31 @@ TEST(CheckBodiesApart, ARandomWalkWithNoFreeStepIsAnError) {
             "test.yaml:3: robots[0].motion: robot 'w' never leaves its start (3.00, 2.50): no "
             "step keeps clearance_m = 2.50 m around its footprint from the walls, the clutter and "
             "the other bodies");
+}
+
+// Random walkers hemmed in by the other robots of the built-in suite: sp3's spark4 at its own seed
+// and at seed 102, and sp5's spark1 at seed 102, wait for a free step much of the time; no other
+// walker of the suite waits more than a quarter of it at seeds own, 101 and 102.
+TEST(CheckBodiesApart, RandomWalksThatMostlyWaitAreAWarning) {
+  std::vector<std::string> waits;
+  for (const auto& name : dataset::BuiltinScenarioNames()) {
+    dataset::Scenario s = dataset::BuiltinScenario(name);
+    for (std::uint64_t seed : {s.seed, std::uint64_t{101}, std::uint64_t{102}}) {
+      s.seed = seed;
+      for (const std::string& w : CheckBodiesApart(s, PlanScenarioMotion(s))) {
+        if (w.find(" waits ") != std::string::npos) {
+          waits.push_back(std::to_string(seed) + " " + w);
+        }
+      }
+    }
+  }
+  const std::string tail =
+      " % of the time: few steps keep clearance_m = 0.30 m around its footprint from the walls, "
+      "the clutter and the other bodies";
+  EXPECT_EQ(waits, (std::vector<std::string>{
+                       "3 builtin:sp3:27: robots[3].motion: robot 'spark4' waits 35" + tail,
+                       "102 builtin:sp3:27: robots[3].motion: robot 'spark4' waits 34" + tail,
+                       "102 builtin:sp5:21: robots[0].motion: robot 'spark1' waits 66" + tail}));
 }
 
 TEST(CheckBodiesApart, EveryBuiltinScenarioAtTheSuitesSeeds) {

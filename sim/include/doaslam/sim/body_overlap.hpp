@@ -28,15 +28,16 @@ struct Footprint {
 /// [Gottschalk 1996]; a disc against a rectangle by the rectangle's nearest point to its centre.
 double OverlapDepth_m(const Footprint& a, const Footprint& b);
 
-/// Overlaps deeper than this are errors: the rounding of a corner may graze a body.
+/// Overlaps up to this depth are tolerated (a rounded corner may graze a body).
 inline constexpr double kMaxOverlap_m = 0.01;
 
 /// Compares the footprints every 0.05 s over [0, duration_s]. Throws InputError "<file>:<line>:
 /// <motion key>: at t = … s <body> at (x, y) reaches … cm into <body> at (x, y): …" for the first
 /// instant at which a robot reaches more than kMaxOverlap_m into the rig, or a robot or the rig
 /// into a box, shelf or pillar; and for a random walk that never finds a free step (its start
-/// leaves less than clearance_m around it). Scripted robots are kinematic and may cross each
-/// other (as in the built-in sp3–sp5): each pair that does is returned as one line of that form.
+/// leaves less than clearance_m around it). Returns the warnings, one line each: a pair of robots
+/// crossing each other (robots are kinematic, and the built-in sp1, sp3–sp5 have such pairs), and a
+/// random walk that waits more than a quarter of the time, hemmed in by its clearance.
 std::vector<std::string> CheckBodiesApart(const dataset::Scenario& scenario,
                                           const ScenarioMotion& motion);
 

@@ -20,7 +20,7 @@ struct GenerateOptions {
   std::string scenario_label;  // generator.scenario of sequence.yaml; empty = source_name
   std::string scenario_note;   // comment line prepended to the scenario.yaml copy; may be empty
   std::function<void(int frames_done, int num_frames)> progress;  // called after every frame
-  std::function<void(const std::string&)> warning;  // robots crossing (CheckBodiesApart), first
+  std::function<void(const std::string&)> warning;  // each warning of CheckBodiesApart
 
   /// Throws ConfigError naming the field.
   void Validate() const;
@@ -31,7 +31,7 @@ int NumFrames(const dataset::Scenario& scenario);
 
 /// Every check GenerateSequence makes before it writes anything: ValidateScenario, with `audio`
 /// the room's T60 and CheckArrayInsideRoom, and CheckBodiesApart on the planned motion, which is
-/// returned. Throws InputError; each pair of robots crossing each other goes to `warning` (if set).
+/// returned. Throws InputError; each warning of CheckBodiesApart goes to `warning` (if set).
 ScenarioMotion CheckScenario(const dataset::Scenario& scenario, bool audio,
                              const std::function<void(const std::string&)>& warning);
 
