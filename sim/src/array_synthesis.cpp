@@ -110,6 +110,29 @@ void SynthesisOptions::Validate() const {
   DOASLAM_CHECK_OPTION("SynthesisOptions", mic_elevation_rad, std::isfinite(mic_elevation_rad));
 }
 
+void CheckInsideRoom(const ShoeboxRoom& room, const ArrayGeometry& array,
+                     const Trajectory& world_from_array, const std::vector<SoundSource>& sources) {
+  // the poses are the trajectories' knots and the room is convex, so the positions interpolated
+  // between them are inside too
+  auto at_pose = [](const std::string& what, std::size_t k, const Trajectory& trajectory) {
+    return what + " at pose " + std::to_string(k) + " of its trajectory (t = " +
+           ::doaslam::detail::ValueToString(trajectory[k].t_s) + " s)";
+  };
+  for (std::size_t k = 0; k < world_from_array.size(); ++k) {
+    for (int m = 0; m < array.NumMics(); ++m) {
+      CheckInsideRoom(room, world_from_array[k].world_from_body * array.mic_positions_m.col(m),
+                      at_pose("microphone " + std::to_string(m), k, world_from_array));
+    }
+  }
+  for (std::size_t s = 0; s < sources.size(); ++s) {
+    const Trajectory& trajectory = sources[s].world_from_source;
+    for (std::size_t k = 0; k < trajectory.size(); ++k) {
+      CheckInsideRoom(room, trajectory[k].world_from_body.translation(),
+                      at_pose("source " + std::to_string(s), k, trajectory));
+    }
+  }
+}
+
 AudioSignal SynthesizeArray(const ShoeboxRoom& room, const ArrayGeometry& array,
                             const Trajectory& world_from_array,
                             const std::vector<SoundSource>& sources, double t_start_s,
@@ -125,27 +148,10 @@ AudioSignal SynthesizeArray(const ShoeboxRoom& room, const ArrayGeometry& array,
   if (num_frames < 0) {
     throw InputError("num_frames = " + std::to_string(num_frames) + "; violated: num_frames >= 0");
   }
-  // the image-source model holds inside the room only; the poses are the trajectories' knots,
-  // and the room is convex, so positions between them are inside too
-  auto at_pose = [](const std::string& what, std::size_t k, const Trajectory& trajectory) {
-    return what + " at pose " + std::to_string(k) + " of its trajectory (t = " +
-           ::doaslam::detail::ValueToString(trajectory[k].t_s) + " s)";
-  };
   ValidateTrajectory(world_from_array, "array trajectory");
-  for (std::size_t k = 0; k < world_from_array.size(); ++k) {
-    for (int m = 0; m < array.NumMics(); ++m) {
-      CheckInsideRoom(room, world_from_array[k].world_from_body * array.mic_positions_m.col(m),
-                      at_pose("microphone " + std::to_string(m), k, world_from_array));
-    }
-  }
   for (std::size_t s = 0; s < sources.size(); ++s) {
     const std::string name = "source " + std::to_string(s);
-    const Trajectory& trajectory = sources[s].world_from_source;
-    ValidateTrajectory(trajectory, name + " trajectory");
-    for (std::size_t k = 0; k < trajectory.size(); ++k) {
-      CheckInsideRoom(room, trajectory[k].world_from_body.translation(),
-                      at_pose(name, k, trajectory));
-    }
+    ValidateTrajectory(sources[s].world_from_source, name + " trajectory");
     const Eigen::VectorXf& x = sources[s].signal;
     for (Eigen::Index i = 0; i < x.size(); ++i) {
       if (!std::isfinite(x(i))) {
@@ -154,6 +160,8 @@ AudioSignal SynthesizeArray(const ShoeboxRoom& room, const ArrayGeometry& array,
       }
     }
   }
+
+  CheckInsideRoom(room, array, world_from_array, sources);
 
   // tasks dealt round-robin to workers (deterministic for a given thread count), each worker with
   // its own accumulation buffer

@@ -4,7 +4,6 @@
 
 #include <atomic>
 #include <cmath>
-#include <cstdio>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -36,6 +35,12 @@ Eigen::Index NumSamples(const dataset::Scenario& s) {
   return static_cast<Eigen::Index>(std::floor(s.duration_s * s.audio.sample_rate_hz + 1e-9));
 }
 
+// the array's poses as the synthesis samples them, beyond [0, duration_s] for the delays
+Trajectory ArrayTrajectory(const dataset::Scenario& s, const ScenarioMotion& motion) {
+  return SampleTrajectory([&](double t) { return motion.WorldFromArray(t); }, -kPoseMargin_s,
+                          s.duration_s + kPoseMargin_s, kPoseStep_s);
+}
+
 }  // namespace
 
 ShoeboxRoom ScenarioRoom(const dataset::Scenario& s) {
@@ -57,18 +62,11 @@ ShoeboxRoom ScenarioRoom(const dataset::Scenario& s) {
 }
 
 void CheckArrayInsideRoom(const dataset::Scenario& s, const ScenarioMotion& motion) {
-  const ShoeboxRoom room{.size_m = s.room.size_m};
-  const Eigen::Matrix3Xd mics_in_array = AzureKinectArray().mic_positions_m;
-  const auto n = static_cast<long long>(std::floor(s.duration_s / kPoseStep_s + 1e-9));
-  for (long long k = 0; k <= n; ++k) {
-    const double t_s = static_cast<double>(k) * kPoseStep_s;
-    const Eigen::Isometry3d world_from_array = motion.WorldFromArray(t_s);
-    for (Eigen::Index m = 0; m < mics_in_array.cols(); ++m) {
-      char when[32];
-      std::snprintf(when, sizeof when, "at t = %.2f s ", t_s);
-      CheckInsideRoom(room, world_from_array * mics_in_array.col(m).eval(),
-                      s.rig.array_where + when + "microphone " + std::to_string(m));
-    }
+  try {
+    CheckInsideRoom(ShoeboxRoom{.size_m = s.room.size_m}, AzureKinectArray(),
+                    ArrayTrajectory(s, motion), {});
+  } catch (const InputError& e) {
+    throw InputError(s.rig.array_where + e.what());
   }
 }
 
@@ -78,8 +76,7 @@ AudioSignal SimulateScenarioAudio(const dataset::Scenario& s, const ScenarioMoti
   const Eigen::Index n = NumSamples(s);
   const double t0 = -kPoseMargin_s, t1 = s.duration_s + kPoseMargin_s;
   const ArrayGeometry array = AzureKinectArray();
-  const Trajectory world_from_array =
-      SampleTrajectory([&](double t) { return motion.WorldFromArray(t); }, t0, t1, kPoseStep_s);
+  const Trajectory world_from_array = ArrayTrajectory(s, motion);
   // one source of robot noise per sounding robot, driven by its speed profile
   std::vector<SoundSource> sources;
   for (std::size_t i = 0; i < s.robots.size(); ++i) {

@@ -289,7 +289,8 @@ TEST(SequenceGenerator, AudioItCannotSimulateFailsBeforeRendering) {
   // an array that T_cam_array puts 5 m above the camera (cam -y; 0.5 + 5 cos 5° = 5.48 m), through
   // the ceiling; or 0.6 m ahead of it (cam z) on a rig driving at 3.6 m/s towards the wall y = 5
   // from y = 1: its front microphone passes the wall when the rig's centre (0.25 m behind the
-  // camera, 0.85 m behind the array) passes about y = 4.15, at t = 0.875 s
+  // camera, 0.85 m behind the array) passes about y = 4.15, at t = 0.875 s; the synthesis samples
+  // the array every 0.01 s from t = -0.1 s
   using Translation = std::array<const char*, 3>;  // of the array in the camera frame, m
   auto with_array = [](const Translation& cam_t_array, const std::string& motion) {
     std::string text = kScenario;
@@ -301,11 +302,12 @@ TEST(SequenceGenerator, AudioItCannotSimulateFailsBeforeRendering) {
     return dataset::ParseScenario(text, "crossing.yaml", {});
   };
   expect_refused(with_array({"0", "-5", "0"}, "{static: {position_m: [3, 1], yaw_deg: 90}}"),
-                 {"crossing.yaml:14: rig.T_cam_array: at t = 0.00 s microphone 0 = (3, 1.68578, "
-                  "5.48097) m is not strictly inside the room (6, 5, 3) m"});
+                 {"crossing.yaml:14: rig.T_cam_array: microphone 0 at pose 0 of its trajectory "
+                  "(t = -0.1 s) = (3, 1.68578, 5.48097) m is not strictly inside the room (6, 5, "
+                  "3) m"});
   expect_refused(with_array({"0", "0", "0.6"}, "{waypoints: [[0, 3, 1, 90], [1, 3, 4.6, 90]]}"),
-                 {"crossing.yaml:14: rig.T_cam_array: at t = 0.87 s microphone 2 = (2.98, "
-                  "5.01423"});
+                 {"crossing.yaml:14: rig.T_cam_array: microphone 2 at pose 97 of its trajectory "
+                  "(t = 0.87 s) = (2.98, 5.01423"});
   EXPECT_NO_THROW(CheckArrayInsideRoom(good, PlanScenarioMotion(good)));
 }
 

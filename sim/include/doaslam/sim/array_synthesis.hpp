@@ -55,6 +55,12 @@ struct SynthesisOptions {
 /// Output is the sum over sources, in the signal units of SoundSource. Throws InputError for an
 /// empty or non-monotonic trajectory, a non-finite signal sample, or a source or microphone that
 /// leaves the room; ConfigError for invalid options, room or array.
+/// Throws InputError "microphone m at pose k of its trajectory (t = … s) = (x, y, z) m is not
+/// strictly inside the room …" (or "source s at pose k …") for the first pose that leaves the
+/// room: the image-source model holds inside it only. SynthesizeArray checks this first.
+void CheckInsideRoom(const ShoeboxRoom& room, const ArrayGeometry& array,
+                     const Trajectory& world_from_array, const std::vector<SoundSource>& sources);
+
 AudioSignal SynthesizeArray(const ShoeboxRoom& room, const ArrayGeometry& array,
                             const Trajectory& world_from_array,
                             const std::vector<SoundSource>& sources, double t_start_s,

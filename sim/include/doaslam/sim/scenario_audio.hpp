@@ -24,9 +24,9 @@ constexpr double kMinActiveSpeed_mps = 0.02;
 /// Room acoustics of the scenario: size and uniform Sabine β from t60_s, or β = √(1 − α).
 ShoeboxRoom ScenarioRoom(const dataset::Scenario& scenario);
 
-/// Throws InputError "<file>:<line>: rig.T_cam_array: at t = … s microphone k = (x, y, z) m is
-/// not strictly inside the room …" when a microphone of the array leaves the room at an instant
-/// of [0, duration_s] (sampled as the synthesis samples the array, every 0.01 s).
+/// Throws InputError "<file>:<line>: rig.T_cam_array: microphone k at pose … of its trajectory
+/// (t = … s) = (x, y, z) m is not strictly inside the room …" when a microphone of the array
+/// leaves the room at a pose the synthesis samples (every 0.01 s; sim::CheckInsideRoom).
 void CheckArrayInsideRoom(const dataset::Scenario& scenario, const ScenarioMotion& motion);
 
 /// The Azure Kinect recording (full scale 1.0) over [0, duration_s), sample 0 at t = 0.
