@@ -63,10 +63,10 @@ double DiscRectangle_m(const Footprint& disc, const Footprint& r) {
 }
 
 struct Body {
-  std::string name;           // "robot 'spark1'", "the rig", "clutter[2] (box)"
-  const std::string* where;   // motion key of a moving body, nullptr for clutter
-  const PlanarMotion* motion;
-  Footprint footprint;        // at t = 0; moving bodies are re-placed at every sample
+  std::string name;                 // "robot 'spark1'", "the rig", "clutter[2] (box)"
+  const dataset::MotionSpec* spec;  // of a moving body (its `where` names it); nullptr: clutter
+  const PlanarMotion* motion;       // the planned motion of a moving body
+  Footprint footprint;              // at t = 0; moving bodies are re-placed at every sample
 };
 
 Footprint Rectangle(const Eigen::Vector3d& size_m) {
@@ -87,7 +87,7 @@ double OverlapDepth_m(const Footprint& a, const Footprint& b) {
 std::vector<std::string> CheckBodiesApart(const dataset::Scenario& s,
                                           const ScenarioMotion& motion) {
   std::vector<Body> moving;
-  moving.push_back({"the rig", &s.rig.motion.where, &motion.rig, Rectangle(s.rig.size_m)});
+  moving.push_back({"the rig", &s.rig.motion, &motion.rig, Rectangle(s.rig.size_m)});
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
     const dataset::RobotSpec& r = s.robots[i];
     Footprint f = Rectangle(r.size_m);
@@ -95,7 +95,7 @@ std::vector<std::string> CheckBodiesApart(const dataset::Scenario& s,
       f = {.half_size_m = Eigen::Vector2d::Constant(0.5 * r.size_m.head<2>().minCoeff()),
            .disc = true};
     }
-    moving.push_back({"robot '" + r.name + "'", &r.motion.where, &motion.robots[i], f});
+    moving.push_back({"robot '" + r.name + "'", &r.motion, &motion.robots[i], f});
   }
   std::vector<Body> fixed;
   for (std::size_t i = 0; i < s.clutter.size(); ++i) {
@@ -113,7 +113,7 @@ std::vector<std::string> CheckBodiesApart(const dataset::Scenario& s,
   }
   auto at = [](const Body& body) { return body.name + " at " + Point(body.footprint.centre_m); };
   auto overlap = [&](const Body& a, const Body& b, double t_s, double depth_m) {
-    return *a.where + "at t = " + Fixed(t_s, 2) + " s " + at(a) + " reaches " +
+    return a.spec->where + "at t = " + Fixed(t_s, 2) + " s " + at(a) + " reaches " +
            Fixed(100.0 * depth_m, 0) + " cm into " + at(b);
   };
   // robots crossing each other, per pair: the first episode and the deepest overlap of all
@@ -161,7 +161,7 @@ std::vector<std::string> CheckBodiesApart(const dataset::Scenario& s,
     for (std::size_t j = i + 1; j < moving.size(); ++j) {
       const Crossing& c = crossing[i * moving.size() + j];
       if (c.episodes == 0) continue;
-      warnings.push_back(*moving[i].where + moving[i].name + " and " + moving[j].name +
+      warnings.push_back(moving[i].spec->where + moving[i].name + " and " + moving[j].name +
                           " pass through each other at t = " + Fixed(c.start_s, 2) +
                           (c.end_s > c.start_s ? "–" + Fixed(c.end_s, 2) : std::string()) + " s" +
                           (c.episodes > 1 ? " and " + std::to_string(c.episodes - 1) +
@@ -174,7 +174,7 @@ std::vector<std::string> CheckBodiesApart(const dataset::Scenario& s,
   // a random walk with no free step waits at its start for the whole sequence (an error), one
   // hemmed in by walls, clutter or bodies waits much of it (a warning)
   for (std::size_t i = 0; i < moving.size(); ++i) {
-    const dataset::MotionSpec& spec = i == 0 ? s.rig.motion : s.robots[i - 1].motion;
+    const dataset::MotionSpec& spec = *moving[i].spec;
     if (spec.kind != dataset::MotionKind::kRandomWalk || n == 0) continue;
     const Eigen::Vector2d start_m = spec.waypoints.front().xy_m;
     bool moved = false;
