@@ -32,12 +32,6 @@ PinholeCamera ReadCamera(const detail::YamlNode& node, double* depth_scale) {
     std::copy(k.begin(), k.end(), camera.distortion.begin());
   }
   *depth_scale = node.Has("depth_scale") ? node.Double("depth_scale") : 5000.0;
-  try {
-    camera.Validate();
-  } catch (const ConfigError& e) {
-    // at the line of the key at fault
-    throw InputError((node.Has(e.Field()) ? node.Child(e.Field()) : node).Where() + e.what());
-  }
   return camera;
 }
 
@@ -59,11 +53,6 @@ ArrayGeometry ReadArray(const detail::YamlNode& node) {
       array.mic_positions_m.col(static_cast<Eigen::Index>(i)) = Eigen::Vector3d(p[0], p[1], p[2]);
     }
   }
-  try {
-    array.Validate();
-  } catch (const ConfigError& e) {
-    throw InputError(node.Where() + e.what());
-  }
   return array;
 }
 
@@ -75,24 +64,54 @@ bool NameHas(std::string name, const char* a, const char* b) {
   return name.find(a) != std::string::npos || name.find(b) != std::string::npos;
 }
 
+// runs a part's Validate(), naming the field at fault by its key path below `key`
+template <typename Check>
+void Within(const std::string& key, Check&& check) {
+  try {
+    check();
+  } catch (const ConfigError& e) {
+    throw ConfigError(e.what(), e.Field().empty() ? key : key + "." + e.Field());
+  }
+}
+
+// the node of the deepest key of `path` ("audio.channels") that `node` has
+detail::YamlNode DeepestKey(const detail::YamlNode& node, std::string_view path) {
+  const std::string_view key = path.substr(0, path.find('.'));
+  if (key.empty() || !node.Has(key)) return node;
+  return DeepestKey(node.Child(key), path.substr(std::min(path.size(), key.size() + 1)));
+}
+
+// a Validate() error of a file's contents, at the line of its key
+[[noreturn]] void ThrowAtKey(const detail::YamlNode& root, const ConfigError& e) {
+  throw InputError(DeepestKey(root, e.Field()).Where() + e.what());
+}
+
 }  // namespace
 
+void AudioFormat::Validate() const {
+  DOASLAM_CHECK_RANGE("AudioFormat", sample_rate_hz, kMinSampleRate_hz, kMaxSampleRate_hz);
+  DOASLAM_CHECK_OPTION("AudioFormat", channels, channels > 0);
+}
+
 void Calibration::Validate() const {
-  camera.Validate();
-  DOASLAM_CHECK_RANGE("Calibration", depth_scale, kMinDepthScale, kMaxDepthScale);
-  if (array) array->Validate();
+  Within("camera", [&] { camera.Validate(); });
+  Within("camera", [&] {
+    DOASLAM_CHECK_RANGE("Calibration", depth_scale, kMinDepthScale, kMaxDepthScale);
+  });
+  if (array) Within("array", [&] { array->Validate(); });
   if (audio) {
-    DOASLAM_CHECK_RANGE("Calibration", audio->sample_rate_hz, kMinSampleRate_hz,
-                        kMaxSampleRate_hz);
-    DOASLAM_CHECK_OPTION("Calibration", audio->channels, audio->channels > 0);
+    Within("audio", [&] { audio->Validate(); });
     if (array && array->NumMics() != audio->channels) {
-      throw ConfigError("Calibration: audio.channels = " + std::to_string(audio->channels) +
-                        " but the array has " + std::to_string(array->NumMics()) + " microphones");
+      throw ConfigError("Calibration: audio has " + std::to_string(audio->channels) +
+                            " channels but the array has " + std::to_string(array->NumMics()) +
+                            " microphones",
+                        "audio.channels");
     }
   }
   if (!detail::IsRigid(cam_from_array.matrix())) {
     throw ConfigError("Calibration: cam_from_array is not a rigid transform (finite, orthonormal "
-                      "rotation with det +1, last row 0 0 0 1)");
+                      "rotation with det +1, last row 0 0 0 1)",
+                      "T_cam_array");
   }
 }
 
@@ -101,34 +120,20 @@ Calibration ReadCalibration(const std::filesystem::path& file) {
   root.RequireMap({"camera", "audio", "array", "T_cam_array"});
   Calibration calibration;
   calibration.camera = ReadCamera(root.Child("camera"), &calibration.depth_scale);
-  if (!(calibration.depth_scale >= kMinDepthScale && calibration.depth_scale <= kMaxDepthScale)) {
-    throw InputError(root.Child("camera").Child("depth_scale").Where() + "expected " +
-                     Num(kMinDepthScale) + " to " + Num(kMaxDepthScale) +
-                     " depth units per metre");
-  }
   if (root.Has("audio")) {
     const auto audio = root.Child("audio");
     audio.RequireMap({"sample_rate_hz", "channels"});
     calibration.audio = AudioFormat{.sample_rate_hz = audio.Double("sample_rate_hz"),
                                     .channels = audio.Int("channels")};
-    const double fs_hz = calibration.audio->sample_rate_hz;
-    if (!(fs_hz >= kMinSampleRate_hz && fs_hz <= kMaxSampleRate_hz)) {
-      throw InputError(audio.Child("sample_rate_hz").Where() + "expected a rate of " +
-                       Num(kMinSampleRate_hz) + " to " + Num(kMaxSampleRate_hz) + " Hz");
-    }
-    if (calibration.audio->channels <= 0) {
-      throw InputError(audio.Child("channels").Where() + "expected a positive channel count");
-    }
   }
   if (root.Has("array")) calibration.array = ReadArray(root.Child("array"));
   if (root.Has("T_cam_array")) {
     calibration.cam_from_array = detail::ReadRigidTransform(root.Child("T_cam_array"));
   }
-  if (calibration.audio && calibration.array &&
-      calibration.audio->channels != calibration.array->NumMics()) {
-    throw InputError(root.Child("audio").Child("channels").Where() + "audio has " +
-                     std::to_string(calibration.audio->channels) + " channels but the array has " +
-                     std::to_string(calibration.array->NumMics()) + " microphones");
+  try {
+    calibration.Validate();
+  } catch (const ConfigError& e) {
+    ThrowAtKey(root, e);
   }
   return calibration;
 }
@@ -139,7 +144,13 @@ ArrayGeometry ReadArrayGeometry(const std::filesystem::path& file) {
   if (!root.Has("array")) {
     throw InputError(root.Where() + "missing key 'array' (the microphone geometry block)");
   }
-  return ReadArray(root.Child("array"));
+  const ArrayGeometry array = ReadArray(root.Child("array"));
+  try {
+    Within("array", [&] { array.Validate(); });
+  } catch (const ConfigError& e) {
+    ThrowAtKey(root, e);
+  }
+  return array;
 }
 
 void WriteCalibration(const std::filesystem::path& file, const Calibration& calibration) {

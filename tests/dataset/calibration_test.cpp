@@ -135,6 +135,23 @@ INSTANTIATE_TEST_SUITE_P(
                            "  fx: 5\n  fy: 5\n  cx: 3\n  cy: 2\naudio: {sample_rate_hz: 16000, "
                            "channels: 4}\narray: {name: azure-kinect}\n",
                        {"calibration.yaml:8", "audio has 4 channels but the array has 7"}},
+        BadCalibration{"depth_scale_below_a_unit_per_metre",
+                       std::string(kCameraHead) +
+                           "  fx: 5\n  fy: 5\n  cx: 3\n  cy: 2\n  depth_scale: 0.5\n",
+                       {"calibration.yaml:8: camera.depth_scale: Calibration::depth_scale = 0.5; "
+                        "violated: 1 <= depth_scale <= 1e+06"}},
+        BadCalibration{"audio_rate_beyond_range",
+                       std::string(kCameraHead) +
+                           "  fx: 5\n  fy: 5\n  cx: 3\n  cy: 2\naudio:\n  sample_rate_hz: 1e9\n"
+                           "  channels: 7\n",
+                       {"calibration.yaml:9: audio.sample_rate_hz: AudioFormat::sample_rate_hz = "
+                        "1e+09; violated: 250 <= sample_rate_hz <= 384000"}},
+        BadCalibration{"no_audio_channel",
+                       std::string(kCameraHead) +
+                           "  fx: 5\n  fy: 5\n  cx: 3\n  cy: 2\naudio:\n  sample_rate_hz: 16000\n"
+                           "  channels: 0\n",
+                       {"calibration.yaml:10: audio.channels: AudioFormat::channels = 0; "
+                        "violated: channels > 0"}},
         BadCalibration{"not_rigid",
                        std::string(kCameraHead) +
                            "  fx: 5\n  fy: 5\n  cx: 3\n  cy: 2\nT_cam_array: [2, 0, 0, 0, 0, 1, 0, "
@@ -151,6 +168,16 @@ INSTANTIATE_TEST_SUITE_P(
                        {"calibration.yaml:2: camera.width: integer 4294967936 is out of range"}},
         BadCalibration{"syntax", "camera: [1, 2\n", {"calibration.yaml:", "YAML syntax error"}}),
     [](const auto& info) { return info.param.name; });
+
+// `doaslam doa --geometry` reads the array alone, with the same rules and messages
+TEST(ReadArrayGeometry, RefusesABadArrayAtItsLine) {
+  TempDir dir;
+  const auto file = dir.Write("geometry.yaml", "array:\n  name: pair\n  mic_positions_m:\n"
+                                               "    - [0, 0, 0]\n    - [0, 0, 0]\n");
+  ExpectErrorContaining<InputError>(
+      [&] { ReadArrayGeometry(file); },
+      {"geometry.yaml:2: array: ", "ArrayGeometry 'pair': microphones 0 and 1 coincide"});
+}
 
 TEST(TumDefaultCalibration, ChosenByFolderName) {
   std::string note;

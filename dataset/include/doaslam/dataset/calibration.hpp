@@ -17,6 +17,8 @@ namespace doaslam::dataset {
 struct AudioFormat {
   double sample_rate_hz = 16000.0;
   int channels = 7;
+  /// Throws ConfigError for a rate outside [kMinSampleRate_hz, kMaxSampleRate_hz] or no channel.
+  void Validate() const;
   bool operator==(const AudioFormat&) const = default;
 };
 
@@ -33,10 +35,11 @@ struct Calibration {
   std::optional<ArrayGeometry> array;   // microphone array in its own frame
   Eigen::Isometry3d cam_from_array = AzureKinectCamFromArray();  // T_cam_array
 
-  /// Throws ConfigError for impossible values (via PinholeCamera/ArrayGeometry::Validate), a
-  /// depth scale outside [kMinDepthScale, kMaxDepthScale], an audio rate outside
-  /// [kMinSampleRate_hz, kMaxSampleRate_hz], a channel count that differs from the array, or a
-  /// non-rigid or non-finite T.
+  /// Throws ConfigError for impossible values (via PinholeCamera/ArrayGeometry/AudioFormat::
+  /// Validate), a depth scale outside [kMinDepthScale, kMaxDepthScale], a channel count that
+  /// differs from the array, or a non-rigid or non-finite T. Its Field() is the key path of the
+  /// value in calibration.yaml ("camera.fx", "audio.channels", "array"), so that the reader
+  /// reports the key's line.
   void Validate() const;
 };
 
