@@ -4,7 +4,6 @@
 // buffers would not fit in memory, loops that would not end, parameters that overflow the
 // arithmetic. Each refusal names the struct, the field and the value.
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <string>
 
@@ -31,13 +30,9 @@
 namespace doaslam {
 namespace {
 
-using doaslam::testing::ExpectErrorContaining;
+using doaslam::testing::ExpectRefused;
 
 constexpr int kIntMax = std::numeric_limits<int>::max();
-
-void ExpectRefused(const std::function<void()>& validate, const std::string& what) {
-  ExpectErrorContaining<ConfigError>(validate, {what});
-}
 
 TEST(OptionBounds, DefaultsAreValid) {
   EXPECT_NO_THROW(StftOptions{}.Validate());
@@ -79,8 +74,7 @@ TEST(OptionBounds, AudioAndDoa) {
                 "GccPhatOptions::window_frames = 2147483647");
   ArrayGeometry spread = AzureKinectArray();
   spread.mic_positions_m(0, 3) = 1e300;
-  ExpectErrorContaining<ConfigError>([&] { spread.Validate(); },
-                                     {"not finite or beyond 10 m"});
+  ExpectRefused([&] { spread.Validate(); }, "not finite or beyond 10 m");
 }
 
 TEST(OptionBounds, FusionAndOdometry) {

@@ -3,7 +3,6 @@
 // The simulator's option structs refuse values beyond what the synthesis can compute with: rates
 // and lengths whose buffers would not fit in memory, image orders that would not finish, levels
 // whose pressures leave the float range. Each refusal names the struct, the field and the value.
-#include <functional>
 #include <limits>
 #include <string>
 
@@ -24,12 +23,9 @@ namespace doaslam::sim {
 namespace {
 
 using doaslam::testing::ExpectErrorContaining;
+using doaslam::testing::ExpectRefused;
 
 constexpr int kIntMax = std::numeric_limits<int>::max();
-
-void ExpectRefused(const std::function<void()>& validate, const std::string& what) {
-  ExpectErrorContaining<ConfigError>(validate, {what});
-}
 
 TEST(SimOptionBounds, DefaultsAreValid) {
   EXPECT_NO_THROW(ShoeboxRoom{}.Validate());

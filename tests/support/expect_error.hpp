@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "doaslam/error.hpp"
+
 namespace doaslam::testing {
 
 /// Runs `fn`, expects an exception of type E whose message contains every one of `parts`.
@@ -38,6 +40,14 @@ template <typename E, typename Fn>
 void ExpectErrorContaining(Fn&& fn, std::initializer_list<std::string> parts,
                            const std::source_location& where = std::source_location::current()) {
   ExpectErrorContaining<E>(std::forward<Fn>(fn), std::vector<std::string>(parts), where);
+}
+
+/// An options struct's Validate() (or its consumer) refusing a value: a ConfigError whose message
+/// names it, e.g. "StftOptions::frame_samples = 1073741824".
+template <typename Fn>
+void ExpectRefused(Fn&& validate, const std::string& what,
+                   const std::source_location& where = std::source_location::current()) {
+  ExpectErrorContaining<ConfigError>(std::forward<Fn>(validate), {what}, where);
 }
 
 }  // namespace doaslam::testing
