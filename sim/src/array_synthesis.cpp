@@ -113,22 +113,25 @@ void SynthesisOptions::Validate() const {
 void CheckInsideRoom(const ShoeboxRoom& room, const ArrayGeometry& array,
                      const Trajectory& world_from_array, const std::vector<SoundSource>& sources) {
   // the poses are the trajectories' knots and the room is convex, so the positions interpolated
-  // between them are inside too
-  auto at_pose = [](const std::string& what, std::size_t k, const Trajectory& trajectory) {
-    return what + " at pose " + std::to_string(k) + " of its trajectory (t = " +
-           ::doaslam::detail::ValueToString(trajectory[k].t_s) + " s)";
+  // between them are inside too; the message is built for the pose at fault only
+  auto check = [&](const Eigen::Vector3d& p_m, const std::string& what, std::size_t k,
+                   const Trajectory& trajectory) {
+    if (IsInsideRoom(room, p_m)) return;
+    CheckInsideRoom(room, p_m,
+                    what + " at pose " + std::to_string(k) + " of its trajectory (t = " +
+                        ::doaslam::detail::ValueToString(trajectory[k].t_s) + " s)");
   };
   for (std::size_t k = 0; k < world_from_array.size(); ++k) {
     for (int m = 0; m < array.NumMics(); ++m) {
-      CheckInsideRoom(room, world_from_array[k].world_from_body * array.mic_positions_m.col(m),
-                      at_pose("microphone " + std::to_string(m), k, world_from_array));
+      check(world_from_array[k].world_from_body * array.mic_positions_m.col(m),
+            "microphone " + std::to_string(m), k, world_from_array);
     }
   }
   for (std::size_t s = 0; s < sources.size(); ++s) {
     const Trajectory& trajectory = sources[s].world_from_source;
     for (std::size_t k = 0; k < trajectory.size(); ++k) {
-      CheckInsideRoom(room, trajectory[k].world_from_body.translation(),
-                      at_pose("source " + std::to_string(s), k, trajectory));
+      check(trajectory[k].world_from_body.translation(), "source " + std::to_string(s), k,
+            trajectory);
     }
   }
 }

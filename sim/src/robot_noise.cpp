@@ -82,11 +82,14 @@ Eigen::VectorXf RobotNoise(const Eigen::VectorXd& speed_mps, const RobotNoiseOpt
   const double tonal = DbSplToPascal(o.tonal_db_spl_1m), fan = DbSplToPascal(o.fan_db_spl_1m);
   // whine and gear-mesh harmonics with gear-mesh sidebands ± f_m, amplitudes 1/h
   std::vector<Line> lines;
+  // (ratios in double: h times a count near INT_MAX would overflow int)
   for (int h = 1; h <= o.num_harmonics; ++h) {
-    lines.push_back({static_cast<double>(h * o.pole_pairs), tonal / h});
-    lines.push_back({static_cast<double>(h * o.gear_teeth), tonal / h});
-    lines.push_back({static_cast<double>(h * o.gear_teeth - 1), 0.5 * tonal / h});
-    lines.push_back({static_cast<double>(h * o.gear_teeth + 1), 0.5 * tonal / h});
+    const double whine = h * static_cast<double>(o.pole_pairs);
+    const double mesh = h * static_cast<double>(o.gear_teeth);
+    lines.push_back({whine, tonal / h});
+    lines.push_back({mesh, tonal / h});
+    lines.push_back({mesh - 1.0, 0.5 * tonal / h});
+    lines.push_back({mesh + 1.0, 0.5 * tonal / h});
   }
   std::vector<double> phase(lines.size(), 0.0), fan_phase(3, 0.0);
   double wheel_phase = 0.0, eps = 0.0;
@@ -110,7 +113,7 @@ Eigen::VectorXf RobotNoise(const Eigen::VectorXd& speed_mps, const RobotNoiseOpt
     }
     if (o.fan_rpm > 0.0) {
       for (int h = 1; h <= 3; ++h) {
-        const double f = h * o.fan_blades * o.fan_rpm / 60.0;
+        const double f = h * static_cast<double>(o.fan_blades) * o.fan_rpm / 60.0;
         auto& p = fan_phase[static_cast<std::size_t>(h - 1)];
         p = std::fmod(p + kTwoPi * f / o.fs_hz, kTwoPi);
         if (f < nyquist) y += std::sqrt(2.0) * fan / h * std::cos(p);

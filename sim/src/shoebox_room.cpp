@@ -63,10 +63,12 @@ void ShoeboxRoom::Validate() const {
   DOASLAM_CHECK_RANGE("ShoeboxRoom", c_mps, 100.0, 2000.0);
 }
 
+bool IsInsideRoom(const ShoeboxRoom& room, const Eigen::Vector3d& p_m) {
+  return p_m.allFinite() && (p_m.array() > 0.0).all() && (p_m.array() < room.size_m.array()).all();
+}
+
 void CheckInsideRoom(const ShoeboxRoom& room, const Eigen::Vector3d& p_m, const std::string& what) {
-  const bool inside =
-      p_m.allFinite() && (p_m.array() > 0.0).all() && (p_m.array() < room.size_m.array()).all();
-  if (!inside) {
+  if (!IsInsideRoom(room, p_m)) {
     throw InputError(what + " = " + Point(p_m) + " m is not strictly inside the room " +
                      Point(room.size_m) + " m (origin at a corner)");
   }

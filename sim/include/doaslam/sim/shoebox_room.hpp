@@ -28,8 +28,11 @@ struct ShoeboxRoom {
   void Validate() const;
 };
 
-/// Throws InputError unless `p_m` is finite and strictly inside `room`; `what` names the point
-/// in the message (e.g. "source", "microphone 3").
+/// Whether `p_m` is finite and strictly inside `room` (the image method's domain).
+bool IsInsideRoom(const ShoeboxRoom& room, const Eigen::Vector3d& p_m);
+
+/// Throws InputError unless IsInsideRoom; `what` names the point in the message (e.g. "source",
+/// "microphone 3").
 void CheckInsideRoom(const ShoeboxRoom& room, const Eigen::Vector3d& p_m, const std::string& what);
 
 /// Throws InputError when the source and a receiver (`what`, e.g. "microphone 3") are less than
