@@ -48,6 +48,23 @@ TEST(RobotNoise, SilentAtRestAndSeeded) {
   EXPECT_FALSE(a == RobotNoise(ramp, o));
 }
 
+// Lines at or above Nyquist are left out, however large the counts: with pole pairs, gear teeth
+// and fan blades near INT_MAX every tonal and fan line is far above it, so the output is the
+// rolling noise alone (a harmonic h·count computed in int wrapped to a negative, hence audible,
+// frequency)
+TEST(RobotNoise, CountsNearIntMaxPutEveryLineAboveNyquist) {
+  const int huge = std::numeric_limits<int>::max();
+  const Eigen::VectorXd v = Eigen::VectorXd::Constant(4000, 0.5);
+  const RobotNoiseOptions counts{.pole_pairs = huge, .gear_teeth = huge, .num_harmonics = 1000,
+                                 .fan_rpm = 3000.0, .fan_blades = huge};
+  const RobotNoiseOptions silent_lines{.tonal_db_spl_1m = -100.0, .fan_db_spl_1m = -100.0};
+  const Eigen::VectorXf x = RobotNoise(v, counts), rolling = RobotNoise(v, silent_lines);
+  ASSERT_TRUE(x.allFinite());
+  // -100 dB SPL lines add at most 4π·2e-10·sqrt(2) Pa·m per line to the rolling noise
+  EXPECT_LT((x - rolling).cwiseAbs().maxCoeff(), 1e-6f);
+  EXPECT_GT(rolling.cwiseAbs().maxCoeff(), 1e-3f);
+}
+
 TEST(RobotNoise, SpeedProfileAndBadInput) {
   Trajectory t(2);
   t[1].t_s = 2.0;
