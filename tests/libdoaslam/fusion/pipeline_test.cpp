@@ -168,6 +168,14 @@ TEST(FusionPipeline, FixedZonesHaveTheConfiguredWidth) {
   EXPECT_EQ(span.width, width) << "one contiguous band";
   EXPECT_NEAR(span.x, lo, 3);
   EXPECT_NEAR(span.x + span.width - 1, hi, 3);
+  // the frame also reports the zones behind its mask: 5 deg either side of the source's peak
+  const std::vector<SoundZone>& zones = run.frames.back().zones;
+  ASSERT_FALSE(zones.empty());
+  for (const SoundZone& zone : zones) {
+    EXPECT_NEAR(zone.center_rad - zone.low_rad, test::Deg(5.0), 1e-12);
+    EXPECT_NEAR(zone.high_rad - zone.center_rad, test::Deg(5.0), 1e-12);
+    EXPECT_NEAR(zone.center_rad, test::Deg(kSourceDeg), test::Deg(0.5));
+  }
 }
 
 TEST(FusionPipeline, PlainVoAndOracleMasks) {
