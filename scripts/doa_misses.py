@@ -22,7 +22,7 @@ import sys
 LEVEL_BINS = [('loudest', 0.0, math.inf), ('0 to -3 dB', -3.0, 0.0), ('-3 to -6 dB', -6.0, -3.0),
               ('-6 to -10 dB', -10.0, -6.0), ('below -10 dB', -math.inf, -10.0)]
 SEPARATION_BINS = [('< 15°', 0.0, 15.0), ('15–30°', 15.0, 30.0), ('30–60°', 30.0, 60.0),
-                   ('≥ 60°', 60.0, math.inf)]
+                   ('≥ 60°', 60.0, math.inf), ('no other robot sounding', math.inf, math.inf)]
 
 
 def fail(message):
@@ -117,7 +117,8 @@ def report(args):
                          if (name == 'loudest' and relative_db == 0.0) or lo <= relative_db < hi)
             others = [angle_deg(az, az2) for s2, az2, _, _ in sources if s2 != source]
             separation = min(others) if others else math.inf
-            sep = next(name for name, lo, hi in SEPARATION_BINS if lo <= separation < hi)
+            sep = next(name for name, lo, hi in SEPARATION_BINS
+                       if lo <= separation < hi or separation == lo)
             for counts, hits, key in ((count_by_level, found_by_level, level),
                                       (count_by_sep, found_by_sep, sep)):
                 counts[key] += 1

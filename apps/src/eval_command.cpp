@@ -53,6 +53,7 @@ void PrintLines(const std::string& prefix, const eval::ErrorStatistics& s, const
   for (const auto& [name, value] : rows) {
     std::printf("%s.%s %.6f %s\n", prefix.c_str(), name, value, unit);
   }
+  std::printf("%s.sse %.6f %s^2\n", prefix.c_str(), s.sse, unit);
 }
 
 // a TUM trajectory file that holds at least one pose (an empty one is bad input, named as such)

@@ -154,8 +154,10 @@ void RegisterRunCommand(CLI::App& app) {
                   "vo, vo+doa, doaslam, doaslam+depth, vo+oracle, or vo+doa:<srp-phat|music|"
                   "normmusic|gcc-phat> (zone methods take any DOA localiser after ':'); a masked "
                   "method with '+confirmed' (doaslam+confirmed) still matches map points that "
-                  "two keyframes confirmed inside its mask");
-  cmd->add_option("-o,--output", args->output, "TUM trajectory to write (camera-to-world)");
+                  "two keyframes confirmed inside its mask")
+      ->capture_default_str();
+  cmd->add_option("-o,--output", args->output, "TUM trajectory to write (camera-to-world)")
+      ->capture_default_str();
   cmd->add_option("--stats", args->stats,
                   "CSV of per-frame state, counts, stage times, inliers on moving objects, zone "
                   "pixels and whether --realtime dropped the image");

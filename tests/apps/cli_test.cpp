@@ -144,7 +144,8 @@ TEST(Cli, EvalAteAndRpeOfAShiftedTumGroundTruth) {
   ASSERT_EQ(none.exit_code, 0) << none.output;
   for (const char* line : {"ate.rmse 0.010000 m\n", "ate.mean 0.010000 m\n",
                            "ate.median 0.010000 m\n", "ate.std 0.000000 m\n",
-                           "ate.min 0.010000 m\n", "ate.max 0.010000 m\n", "ate.pairs 497\n"}) {
+                           "ate.min 0.010000 m\n", "ate.max 0.010000 m\n",
+                           "ate.sse 0.049700 m^2\n", "ate.pairs 497\n"}) {
     EXPECT_TRUE(Contains(none.output, line)) << line << " in\n" << none.output;
   }
   const CliRun json = Doaslam("eval ate " + gt + " " + est + " --align none --json");

@@ -3,6 +3,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 foreach(case
     CountsFoundDirectionsByLevelAndSeparation:test_counts_found_directions_by_level_and_separation
     CloseSourcesCountAsCrowdedAndFromLeavesOutTheWarmUp:test_close_sources_count_as_crowded_and_from_leaves_out_the_warm_up
+    ALoneRobotHasNoOtherRobotNearIt:test_a_lone_robot_has_no_other_robot_near_it
     BadInputNamesTheFileAndLineAndExitsWith2:test_bad_input_names_the_file_and_line_and_exits_with_2)
   string(REPLACE ":" ";" parts ${case})
   list(GET parts 0 name)

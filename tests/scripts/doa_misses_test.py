@@ -72,6 +72,16 @@ class DoaMisses(unittest.TestCase):
             self.assertEqual(result.returncode, 2)
             self.assertIn('no true direction from 5.008 s on (--from 5.0)', result.stderr)
 
+    def test_a_lone_robot_has_no_other_robot_near_it(self):
+        with tempfile.TemporaryDirectory() as folder:
+            # one sounding robot (the mo scenes' AGV), found in every frame
+            matches = make_sequence(folder, {1: (30.0, 2.0, 0.4)}, 250, lambda source, k: True)
+            result = run(folder, matches)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            # frames from 1.008 s on: k = 126..250
+            self.assertEqual(table_row(result.stdout, 'no other robot sounding'), ['125', '100.0'])
+            self.assertEqual(table_row(result.stdout, 'loudest'), ['125', '100.0'])
+
     def test_bad_input_names_the_file_and_line_and_exits_with_2(self):
         with tempfile.TemporaryDirectory() as folder:
             matches = make_sequence(folder, {1: (0.0, 1.0, 0.3)}, 10, lambda source, k: True)
