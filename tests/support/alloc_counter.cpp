@@ -12,8 +12,8 @@ std::atomic<std::size_t> g_allocations{0};
 void Count() { g_allocations.fetch_add(1, std::memory_order_relaxed); }
 }  // namespace
 
-#if defined(__SANITIZE_ADDRESS__)
-// the sanitizer owns malloc: count what goes through operator new alone
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+// the sanitizer (ASan, TSan) owns malloc: count what goes through operator new alone
 void* operator new(std::size_t size) {
   Count();
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
