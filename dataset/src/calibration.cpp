@@ -94,8 +94,8 @@ void AudioFormat::Validate() const {
 }
 
 void Calibration::Validate() const {
-  Within("camera", [&] { camera.Validate(); });
   Within("camera", [&] {
+    camera.Validate();
     DOASLAM_CHECK_RANGE("Calibration", depth_scale, kMinDepthScale, kMaxDepthScale);
   });
   if (array) Within("array", [&] { array->Validate(); });
