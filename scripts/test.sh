@@ -2,6 +2,7 @@
 # Set-up if needed, then every test: the full suite, and the parser tests again under ASan+UBSan.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/sanitized_build.sh
 scripts/setup.sh
 
 build=${DOASLAM_BUILD_DIR:-build}
@@ -15,13 +16,7 @@ scripts/bench.sh --smoke
 # in a Debug build: assertions (ours and Eigen's) stay on, and at -O0 the sanitized build takes
 # about half the compile time of -O2 (3.8 against 7.2 min on 2 cores, 2026-12-14)
 asan_dir=$build-asan
-mkdir -p "$asan_dir"
-cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=Debug -DDOASLAM_SANITIZE=address,undefined \
-  -DDOASLAM_WERROR="${DOASLAM_WERROR:-OFF}" >"$asan_dir/build.log" 2>&1 ||
-  { cat "$asan_dir/build.log"; exit 1; }
-echo "test: building the dataset tests with ASan+UBSan in $asan_dir (log $asan_dir/build.log)"
-cmake --build "$asan_dir" -j "$jobs" --target dataset_tests >"$asan_dir/build.log" 2>&1 ||
-  { { grep -E "error" -A4 "$asan_dir/build.log" || tail -40 "$asan_dir/build.log"; } | head -40
-    exit 1; }
+sanitized_build "$asan_dir" Debug address,undefined \
+  "test: building the dataset tests with ASan+UBSan" dataset_tests
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$asan_dir" --output-on-failure -j "$jobs" -R '^dataset/'

@@ -8,19 +8,13 @@
 # internals that are not ours to fix.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/sanitized_build.sh
 scripts/setup.sh
 
 build=${DOASLAM_BUILD_DIR:-build}-tsan
-jobs=$(nproc)
-mkdir -p "$build"
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDOASLAM_SANITIZE=thread \
-  -DDOASLAM_BUILD_BENCH=OFF >"$build/build.log" 2>&1 || { cat "$build/build.log"; exit 1; }
-echo "tsan: building the threaded tests with ThreadSanitizer in $build (log $build/build.log)"
-cmake --build "$build" -j "$jobs" --target core_tests sim_tests apps_tests doaslam \
-  >"$build/build.log" 2>&1 ||
-  { { grep -E "error" -A4 "$build/build.log" || tail -40 "$build/build.log"; } | head -40
-    exit 1; }
+sanitized_build "$build" RelWithDebInfo thread \
+  "tsan: building the threaded tests with ThreadSanitizer" core_tests sim_tests apps_tests doaslam
 TSAN_OPTIONS="suppressions=$PWD/tests/tsan.supp halt_on_error=1 second_deadlock_stack=1" \
-  ctest --test-dir "$build" --output-on-failure -j "$jobs" \
+  ctest --test-dir "$build" --output-on-failure -j "$(nproc)" \
   -R '^(core/FusionPipeline|sim/(ArraySynthesis|Rir)|apps/(RunCli|LeaderboardCli|BenchCli))[./]' \
   -E 'Realtime' "$@"
