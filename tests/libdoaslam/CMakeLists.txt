@@ -10,6 +10,7 @@ doaslam_add_test(MODULE core
     doa/dprtf_localizer_test.cpp
     doa/peak_picker_test.cpp
     fusion/azimuth_projection_test.cpp
+    fusion/doa_frame_queue_test.cpp
     fusion/level_surfaces_test.cpp
     fusion/pipeline_test.cpp
     fusion/sound_zone_test.cpp

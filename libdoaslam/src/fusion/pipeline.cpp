@@ -8,8 +8,8 @@
 #include <exception>
 #include <thread>
 
-#include "doa_frame_queue.hpp"
 #include "doaslam/error.hpp"
+#include "doaslam/fusion/doa_frame_queue.hpp"
 
 namespace doaslam {
 
@@ -124,7 +124,7 @@ PipelineTimings FusionPipeline::Execute(const AudioSignal* audio, double audio_s
 
   // audio thread: localiser over the recording, frames into the bounded queue
   const int num_azimuths = options_.doa.grid.num_azimuths;
-  detail::DoaFrameQueue queue(options_.queue_frames, num_azimuths, std::max(options_.doa.peaks.max_peaks, 8));
+  DoaFrameQueue queue(options_.queue_frames, num_azimuths, std::max(options_.doa.peaks.max_peaks, 8));
   std::exception_ptr audio_error;
   std::thread audio_thread;
   if (uses_doa && doa_frames) {
