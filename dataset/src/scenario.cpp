@@ -308,10 +308,6 @@ Scenario ParseScenario(const std::string& text, const std::string& source_name,
   }
   if (root.Has("robots")) {
     const auto items = root.Child("robots").Items();
-    if (items.size() > detail::kMaxRobots) {
-      throw InputError(root.Child("robots").Where() + std::to_string(items.size()) +
-                       " robots; at most " + std::to_string(detail::kMaxRobots));
-    }
     for (std::size_t i = 0; i < items.size(); ++i) {
       s.robots.push_back(ReadRobot(items[i], base_dir, s.room, static_cast<int>(i)));
     }

@@ -142,10 +142,6 @@ void ValidateScenario(const Scenario& s) {
     detail::CheckBodyInside(robot.motion, robot.size_m, s.room, robot.motion.where);
   }
   detail::CheckBodyInside(s.rig.motion, s.rig.size_m, s.room, s.rig.motion.where);
-  if (s.robots.size() > detail::kMaxRobots) {
-    throw InputError(what + std::to_string(s.robots.size()) + " robots; at most " +
-                     std::to_string(detail::kMaxRobots));
-  }
 }
 
 }  // namespace doaslam::dataset

@@ -11,11 +11,10 @@
 namespace doaslam::dataset::detail {
 
 // Bounds of what the simulator is built for: indoor robots and observers move at walking pace or
-// a little faster, a sequence lasts at most an hour, and scenes of more than 192 robots fail inside
-// MuJoCo 2.2.2's renderer (the cause was not found), so the count stops well short of that.
+// a little faster, and a sequence lasts at most an hour. (How many robots and clutter items a
+// scene can have is the renderer's texture budget, sim::CheckSceneTextures.)
 inline constexpr double kMaxSpeed_mps = 10.0;
 inline constexpr double kMaxDuration_s = 3600.0;
-inline constexpr std::size_t kMaxRobots = 100;
 inline constexpr double kMaxT60_s = 10.0;
 
 /// The number at `node`, which must lie in (0, max]; `unit` ends the message ("m/s").

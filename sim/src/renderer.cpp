@@ -65,6 +65,9 @@ cv::Rect SphereImageBounds(const Eigen::Vector3d& p_in_cam, double radius_m,
 // diag(1,-1,-1)
 const Eigen::Matrix3d kFlipYz = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
 
+// geoms the visual scene holds: mjv_updateScene leaves out those beyond it (mjWARN_VGEOMFULL)
+constexpr int kMaxSceneGeoms = 2000;
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -130,6 +133,15 @@ Renderer::Renderer(const SceneModel& s) : impl_(std::make_unique<Impl>()) {
   mj_deleteVFS(vfs.get());
   if (!r.model) throw InputError(std::string("MJCF scene: ") + error);
   mjModel* m = r.model.get();
+  if (static_cast<std::size_t>(m->ntex) > kMaxSceneTextures) {
+    throw InputError("MJCF scene: " + std::to_string(m->ntex) +
+                     " textures; MuJoCo 2.2.2's renderer holds at most " +
+                     std::to_string(kMaxSceneTextures));
+  }
+  if (m->ngeom > kMaxSceneGeoms) {
+    throw InputError("MJCF scene: " + std::to_string(m->ngeom) +
+                     " geoms; the renderer draws at most " + std::to_string(kMaxSceneGeoms));
+  }
   r.data.reset(mj_makeData(m));
   r.UploadTextures(s);
   // bodies and camera
@@ -149,7 +161,7 @@ Renderer::Renderer(const SceneModel& s) : impl_(std::make_unique<Impl>()) {
   mjv_defaultCamera(&r.camera);
   mjv_defaultOption(&r.option);
   mjr_defaultContext(&r.context);
-  mjv_makeScene(m, &r.scene, 2000);
+  mjv_makeScene(m, &r.scene, kMaxSceneGeoms);
   r.scene_made = true;
   mjr_makeContext(m, &r.context, mjFONTSCALE_100);
   r.context_made = true;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "doaslam/error.hpp"
 #include "doaslam/sim/procedural_texture.hpp"
 
 namespace doaslam::sim {
@@ -34,7 +35,8 @@ std::uint64_t Mix(std::uint64_t seed, std::uint64_t salt) {
 
 class Builder {
  public:
-  explicit Builder(const dataset::Scenario& s) : s_(s) {}
+  // without images the model's textures are named and counted but left empty
+  Builder(const dataset::Scenario& s, bool images) : s_(s), images_(images) {}
 
   // a texture and material pair; planes repeat every tile_m (texuniform), cubes wrap the geom
   std::string Material(const std::string& name, const dataset::SurfaceLook& look, bool cube,
@@ -48,8 +50,9 @@ class Builder {
                (cube || !per_metre ? "" : " texuniform=\"true\"") +
                " specular=\"0.1\" shininess=\"0.1\"/>\n";
     const int height = cube ? 6 * size : size;
+    const std::uint64_t seed = Mix(s_.seed, ++salt_);
     model_.textures.push_back(
-        {"t_" + name, ProceduralTexture(look, size, height, Mix(s_.seed, ++salt_))});
+        {"t_" + name, images_ ? ProceduralTexture(look, size, height, seed) : cv::Mat()});
     return "m_" + name;
   }
 
@@ -211,6 +214,7 @@ class Builder {
 
  private:
   const dataset::Scenario& s_;
+  const bool images_;
   SceneModel model_;
   std::string assets_, world_;
   std::uint64_t salt_ = 0;
@@ -218,12 +222,31 @@ class Builder {
 
 }  // namespace
 
-SceneModel BuildSceneModel(const dataset::Scenario& scenario) {
-  Builder b(scenario);
+namespace {
+
+SceneModel Build(const dataset::Scenario& scenario, bool images) {
+  Builder b(scenario, images);
   b.Room();
   b.Clutter();
   b.Robots();
   return b.Finish();
+}
+
+}  // namespace
+
+SceneModel BuildSceneModel(const dataset::Scenario& scenario) {
+  CheckSceneTextures(scenario);
+  return Build(scenario, true);
+}
+
+void CheckSceneTextures(const dataset::Scenario& scenario) {
+  const std::size_t count = Build(scenario, false).textures.size();
+  if (count > kMaxSceneTextures) {
+    throw InputError(scenario.source_name + ": the scene needs " + std::to_string(count) +
+                     " textures (3 for the room, 1 per clutter item and per box or cylinder "
+                     "robot, 2 per spark-t or agv); MuJoCo 2.2.2's renderer holds at most " +
+                     std::to_string(kMaxSceneTextures) + ": use fewer robots or clutter items");
+  }
 }
 
 }  // namespace doaslam::sim

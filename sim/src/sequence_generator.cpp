@@ -41,6 +41,7 @@ int NumFrames(const dataset::Scenario& s) {
 ScenarioMotion CheckScenario(const dataset::Scenario& s, bool audio,
                              const std::function<void(const std::string&)>& warning) {
   dataset::ValidateScenario(s);
+  CheckSceneTextures(s);
   // a T60 the room cannot have fails here, before any frame is rendered
   if (audio) static_cast<void>(ScenarioRoom(s));
   ScenarioMotion motion = PlanScenarioMotion(s);

@@ -246,13 +246,6 @@ TEST(Scenario, ValuesBeyondTheSimulatorsRangeAreErrors) {
   // names name the sequence and the objects
   expect_bad("name: tiny", "name: \"\"", {"bad.yaml:1", "name: expected a name, got an empty one"});
   expect_bad("- name: a", "- name: ' '", {"bad.yaml:12", "robots[0].name: expected a name"});
-  std::string many = "robots:\n";
-  for (int i = 0; i < 101; ++i) many += "  - {motion: {static: {position_m: [3, 3]}}}\n";
-  ExpectErrorContaining<InputError>(
-      [&] {
-        ParseScenario(many + "rig: {motion: {static: {position_m: [1, 1]}}}\n", "x.yaml", {});
-      },
-      {"x.yaml:2: robots: 101 robots; at most 100"});
   ExpectErrorContaining<InputError>([] { ParseScenario("# only a comment\n", "x.yaml", {}); },
                                     {"x.yaml: the file is empty"});
 }

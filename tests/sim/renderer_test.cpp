@@ -301,6 +301,25 @@ TEST(Renderer, BadSceneIsAnInputError) {
   scene = TinyScene("", "<geom type=\"sphere\" size=\"0.1\"/>");
   scene.camera = "missing";
   ExpectErrorContaining<InputError>([&] { Renderer{scene}; }, {"scene has no camera 'missing'"});
+  // more textures than MuJoCo 2.2.2's rendering context holds (kMaxSceneTextures)
+  std::string textures;
+  for (int i = 0; i < 101; ++i) {
+    textures += "<texture name=\"t" + std::to_string(i) +
+                "\" type=\"2d\" builtin=\"flat\" width=\"8\" height=\"8\"/>";
+  }
+  scene = TinyScene("", "<geom type=\"sphere\" size=\"0.1\"/>");
+  scene.mjcf.replace(scene.mjcf.find("<worldbody>"), 0, "<asset>" + textures + "</asset>\n");
+  ExpectErrorContaining<InputError>(
+      [&] { Renderer{scene}; },
+      {"MJCF scene: 101 textures; MuJoCo 2.2.2's renderer holds at most 100"});
+  // more geoms than the visual scene holds: MuJoCo would leave the last ones out of the image
+  std::string geoms;
+  for (int i = 0; i < 2001; ++i) {
+    geoms += "<geom type=\"sphere\" size=\"0.01\" pos=\"0 0 " + std::to_string(-1.0 - i) + "\"/>";
+  }
+  scene = TinyScene(geoms, "");
+  ExpectErrorContaining<InputError>([&] { Renderer{scene}; },
+                                    {"MJCF scene: 2001 geoms; the renderer draws at most 2000"});
 }
 
 }  // namespace

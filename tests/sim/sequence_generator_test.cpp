@@ -261,6 +261,33 @@ TEST(SequenceGenerator, BadInputWritesNothing) {
   EXPECT_TRUE(fs::is_empty(dir.Path() / "exists"));
 }
 
+// MuJoCo 2.2.2's rendering context holds 100 textures; the 101st would be drawn with another
+// texture's name (mjr_makeContext writes past mjrContext::texture[100]), so it is refused.
+TEST(SequenceGenerator, ScenesBeyondTheRenderersHundredTexturesAreRefused) {
+  TempDir dir;
+  // 5 textures: floor, ceiling and walls, the clutter box, the box robot
+  dataset::Scenario s = dataset::ParseScenario(kScenario, "crossing.yaml", {});
+  const dataset::RobotSpec box = s.robots[0];
+  dataset::RobotSpec spark = box, agv = box, cylinder = box;
+  spark.model = dataset::RobotModel::kSparkT;  // a body and its tracks: 2
+  agv.model = dataset::RobotModel::kAgv;       // a body and its deck: 2
+  cylinder.model = dataset::RobotModel::kCylinder;
+  for (int i = 0; i < 46; ++i) s.robots.push_back(spark);
+  s.robots.push_back(agv);
+  s.robots.push_back(cylinder);
+  EXPECT_NO_THROW(CheckSceneTextures(s));
+  const SceneModel scene = BuildSceneModel(s);
+  EXPECT_EQ(scene.textures.size(), 100u);
+  EXPECT_NO_THROW(Renderer{scene});
+  s.robots.push_back(box);
+  ExpectErrorContaining<InputError>(
+      [&] { GenerateSequence(s, dir.Path() / "x"); },
+      {"crossing.yaml: the scene needs 101 textures (3 for the room, 1 per clutter item and per "
+       "box or cylinder robot, 2 per spark-t or agv); MuJoCo 2.2.2's renderer holds at most 100: "
+       "use fewer robots or clutter items"});
+  EXPECT_TRUE(fs::is_empty(dir.Path()));
+}
+
 // Audio the simulator cannot produce is refused before the first frame is rendered: the
 // progress callback is never called and nothing is written.
 TEST(SequenceGenerator, AudioItCannotSimulateFailsBeforeRendering) {

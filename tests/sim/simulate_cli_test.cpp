@@ -135,6 +135,20 @@ TEST(SimulateCli, BadInputExitsWith2AndWritesNothing) {
                                      "1.00): a robot cannot pass through the observer"))
         << run.output;
   }
+  // more robots than the renderer has textures for: 3 for the room, 1 for the cylinder, 2 for
+  // each spark-t
+  std::string crowd = kScenario;
+  for (int i = 0; i < 49; ++i) {
+    crowd.replace(crowd.find("rig:"), 0,
+                  "  - {model: spark-t, motion: {static: {position_m: [5, 4]}}}\n");
+  }
+  const fs::path crowded = dir.Write("crowded.yaml", crowd);
+  for (const std::string& output : {" -o " + out.string(), std::string(" --check")}) {
+    run = Doaslam("simulate " + crowded.string() + output);
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_TRUE(Contains(run.output, crowded.string() + ": the scene needs 102 textures"))
+        << run.output;
+  }
   const fs::path missing = dir.Path() / "missing.yaml";
   run = Doaslam("simulate " + missing.string() + " -o " + out.string());
   EXPECT_EQ(run.exit_code, 2);
@@ -156,8 +170,8 @@ TEST(SimulateCli, BadInputExitsWith2AndWritesNothing) {
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_TRUE(Contains(run.output, "simulate: give --width and --height together")) << run.output;
   EXPECT_FALSE(fs::exists(out));
-  // bad.yaml, dry.yaml and into.yaml, nothing else
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir.Path()), fs::directory_iterator()), 3);
+  // bad.yaml, dry.yaml, into.yaml and crowded.yaml, nothing else
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.Path()), fs::directory_iterator()), 4);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // scenario (ALGORITHMS.md §7.8).
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -32,9 +33,19 @@ struct SceneModel {
   std::string camera = "eye";          // camera at the origin of a mocap body, identity rotation
 };
 
+/// The most textures a scene may have: MuJoCo 2.2.2's rendering context keeps 100 (mjrContext's
+/// `texture[100]` and `textureType[100]` in mjrender.h, although mjMAXTEXTURE says 1000), and
+/// mjr_makeContext writes the names of further ones over the fields after them, so those
+/// textures are drawn wrong and, past about 390, memory beyond the context is overwritten.
+inline constexpr std::size_t kMaxSceneTextures = 100;
+
 /// Room planes, clutter and robot bodies (robot i is body i, instance id i + 1) with seeded
 /// textures; the camera rides a mocap body of its own. Clip planes and extent are fixed
-/// (ALGORITHMS.md §7.8): znear 0.05 m, zfar 50 m, extent 1.
+/// (ALGORITHMS.md §7.8): znear 0.05 m, zfar 50 m, extent 1. Runs CheckSceneTextures first.
 SceneModel BuildSceneModel(const dataset::Scenario& scenario);
+
+/// Throws InputError when the scenario's scene would need more than kMaxSceneTextures textures:
+/// 3 for the room, 1 for each clutter item and box or cylinder robot, 2 for each spark-t or agv.
+void CheckSceneTextures(const dataset::Scenario& scenario);
 
 }  // namespace doaslam::sim
