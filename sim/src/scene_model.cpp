@@ -234,10 +234,7 @@ SceneModel Build(const dataset::Scenario& scenario, bool images) {
 
 }  // namespace
 
-SceneModel BuildSceneModel(const dataset::Scenario& scenario) {
-  CheckSceneTextures(scenario);
-  return Build(scenario, true);
-}
+SceneModel BuildSceneModel(const dataset::Scenario& scenario) { return Build(scenario, true); }
 
 void CheckSceneTextures(const dataset::Scenario& scenario) {
   const std::size_t count = Build(scenario, false).textures.size();

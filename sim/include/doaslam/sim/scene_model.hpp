@@ -41,7 +41,8 @@ inline constexpr std::size_t kMaxSceneTextures = 100;
 
 /// Room planes, clutter and robot bodies (robot i is body i, instance id i + 1) with seeded
 /// textures; the camera rides a mocap body of its own. Clip planes and extent are fixed
-/// (ALGORITHMS.md §7.8): znear 0.05 m, zfar 50 m, extent 1. Runs CheckSceneTextures first.
+/// (ALGORITHMS.md §7.8): znear 0.05 m, zfar 50 m, extent 1. CheckSceneTextures tells whether the
+/// Renderer can take it.
 SceneModel BuildSceneModel(const dataset::Scenario& scenario);
 
 /// Throws InputError when the scenario's scene would need more than kMaxSceneTextures textures:
