@@ -220,10 +220,6 @@ class Builder {
   std::uint64_t salt_ = 0;
 };
 
-}  // namespace
-
-namespace {
-
 SceneModel Build(const dataset::Scenario& scenario, bool images) {
   Builder b(scenario, images);
   b.Room();

@@ -31,7 +31,8 @@ int NumFrames(const dataset::Scenario& scenario);
 
 /// Every check GenerateSequence makes before it writes anything: ValidateScenario,
 /// CheckSceneTextures, with `audio` the room's T60 and CheckArrayInsideRoom, and CheckBodiesApart
-/// on the planned motion, which is returned. Throws InputError; each warning of CheckBodiesApart goes to `warning` (if set).
+/// on the planned motion, which is returned. Throws InputError; each warning of CheckBodiesApart
+/// goes to `warning` (if set).
 ScenarioMotion CheckScenario(const dataset::Scenario& scenario, bool audio,
                              const std::function<void(const std::string&)>& warning);
 
