@@ -126,15 +126,18 @@ TEST(SimulateCli, BadInputExitsWith2AndWritesNothing) {
   std::string through = kScenario;
   through.replace(through.find("[[2, 3], [4, 3]], speed_mps: 0.5"), 32,
                   "[[2, 1], [4, 1]], speed_mps: 0.4");
+  // refused alike when writing a sequence and with --check
+  const auto expect_refused_by_checks = [&](const fs::path& file, const std::string& message) {
+    for (const std::string& output : {" -o " + out.string(), std::string(" --check")}) {
+      const CliRun refused = Doaslam("simulate " + file.string() + output);
+      EXPECT_EQ(refused.exit_code, 2) << output;
+      EXPECT_TRUE(Contains(refused.output, file.string() + message)) << refused.output;
+    }
+  };
   const fs::path into = dir.Write("into.yaml", through);
-  for (const std::string& output : {" -o " + out.string(), std::string(" --check")}) {
-    run = Doaslam("simulate " + into.string() + output);
-    EXPECT_EQ(run.exit_code, 2);
-    EXPECT_TRUE(Contains(run.output, into.string() + ":4: robots[0].motion: at t = 1.55 s robot "
-                                     "'robot1' at (2.62, 1.00) reaches 2 cm into the rig at (3.00, "
-                                     "1.00): a robot cannot pass through the observer"))
-        << run.output;
-  }
+  expect_refused_by_checks(into, ":4: robots[0].motion: at t = 1.55 s robot 'robot1' at (2.62, "
+                                 "1.00) reaches 2 cm into the rig at (3.00, 1.00): a robot cannot "
+                                 "pass through the observer");
   // more robots than the renderer has textures for: 3 for the room, 1 for the cylinder, 2 for
   // each spark-t
   std::string crowd = kScenario;
@@ -142,13 +145,7 @@ TEST(SimulateCli, BadInputExitsWith2AndWritesNothing) {
     crowd.replace(crowd.find("rig:"), 0,
                   "  - {model: spark-t, motion: {static: {position_m: [5, 4]}}}\n");
   }
-  const fs::path crowded = dir.Write("crowded.yaml", crowd);
-  for (const std::string& output : {" -o " + out.string(), std::string(" --check")}) {
-    run = Doaslam("simulate " + crowded.string() + output);
-    EXPECT_EQ(run.exit_code, 2);
-    EXPECT_TRUE(Contains(run.output, crowded.string() + ": the scene needs 102 textures"))
-        << run.output;
-  }
+  expect_refused_by_checks(dir.Write("crowded.yaml", crowd), ": the scene needs 102 textures");
   const fs::path missing = dir.Path() / "missing.yaml";
   run = Doaslam("simulate " + missing.string() + " -o " + out.string());
   EXPECT_EQ(run.exit_code, 2);
