@@ -18,6 +18,9 @@ void LocalMap::AddKeyframe(Keyframe kf, const PinholeCamera& camera,
                            const std::vector<double>& scales, double close_depth_m,
                            int min_new_points) {
   const Eigen::Isometry3d world_from_cam = kf.cam_from_world.inverse();
+  // the map's first keyframe makes a point of every keypoint with depth (ORB-SLAM2
+  // Tracking::StereoInitialization); later ones stop as below (ORB-SLAM2 CreateNewKeyFrame)
+  const bool initial = keyframes_.empty();
   keyframes_.push_back(std::move(kf));
   Keyframe& k = keyframes_.back();
   const std::size_t n = k.frame.Size();
@@ -31,7 +34,7 @@ void LocalMap::AddKeyframe(Keyframe kf, const PinholeCamera& camera,
     UpdatePointStats(id, scales);
   }
 
-  // new points from depth, nearest first: all close ones, at least min_new_points (§6.5 of
+  // new points from depth, nearest first: all close ones, at least min_new_points (§6.3, §6.5 of
   // ALGORITHMS.md); none from keypoints in the exclusion mask
   std::vector<std::size_t> order;
   for (std::size_t i = 0; i < n; ++i) {
@@ -52,7 +55,7 @@ void LocalMap::AddKeyframe(Keyframe kf, const PinholeCamera& camera,
       UpdatePointStats(k.point_of_kp[i], scales);
     }
     ++n_points;
-    if (z > close_depth_m && n_points > min_new_points) break;
+    if (!initial && z > close_depth_m && n_points > min_new_points) break;
   }
 
   if (keyframes_.size() > window_size_) keyframes_.pop_front();

@@ -48,8 +48,9 @@ class LocalMap {
 
   /// Adds `kf` (its point_of_kp holds the tracked matches), creates points for the unmatched
   /// keypoints with depth outside the exclusion mask: all closer than `close_depth_m`, or the
-  /// closest `min_new_points` when fewer (ORB-SLAM2 keyframe points, ALGORITHMS.md §6.5); drops
-  /// the oldest keyframe beyond the window.
+  /// closest `min_new_points` when fewer (ORB-SLAM2 keyframe points, ALGORITHMS.md §6.5); the
+  /// map's first keyframe makes a point of every such keypoint (§6.3). Drops the oldest keyframe
+  /// beyond the window.
   void AddKeyframe(Keyframe kf, const PinholeCamera& camera, const std::vector<double>& scales,
                    double close_depth_m, int min_new_points);
 
