@@ -176,6 +176,39 @@ TEST(SyntheticSceneVo, RelocalisesWhenTheMaskSwapsToAPartSeenEarlier) {
   EXPECT_LE(ate.translation_m.rmse, 0.015);
 }
 
+// A zone that jumps across the image between the first two images: keyframe 0 is made behind a
+// band over the right half, every later image behind one over the left 60 %, so no point of the
+// map projects onto a free pixel of image 1. That image keeps its masked keypoints and tracks
+// with them (FrameStats::mask_lifted, ALGORITHMS.md §6.3) until a keyframe has put points in the
+// free columns; without it the odometry has nothing to match and stays lost.
+TEST(SyntheticSceneVo, AMaskThatHidesTheWholeMapIsLiftedUntilTheMapReachesTheFreeColumns) {
+  cv::Mat see_left(480, 640, CV_8UC1, cv::Scalar(0));
+  see_left.colRange(320, 640).setTo(255);
+  cv::Mat see_right(480, 640, CV_8UC1, cv::Scalar(0));
+  see_right.colRange(0, 384).setTo(255);
+  const auto mask_of_frame = [&](int k) { return k == 0 ? see_left : see_right; };
+  const VoRun lifted = RunVoMasked(mask_of_frame);
+  const VoRun never = RunVoMasked(mask_of_frame, RgbdOdometryOptions{.min_free_map_points = 0});
+  const auto count = [](const VoRun& run, auto pred) {
+    int n = 0;
+    for (const auto& r : run.results) n += pred(r) ? 1 : 0;
+    return n;
+  };
+  const auto is_lost = [](const FrameResult& r) { return r.state == TrackingState::kLost; };
+  const auto is_lifted = [](const FrameResult& r) { return r.stats.mask_lifted; };
+  const double ate_m = eval::ComputeAte(lifted.truth, lifted.estimate).translation_m.rmse;
+  std::printf("mask jumping after keyframe 0: lifted in %d images, %d lost, ATE RMSE %.5f m; "
+              "never lifted: %d lost\n", count(lifted, is_lifted), count(lifted, is_lost), ate_m,
+              count(never, is_lost));
+  EXPECT_FALSE(lifted.results[0].stats.mask_lifted);  // keyframe 0 has no map to hide
+  EXPECT_TRUE(lifted.results[1].stats.mask_lifted);
+  EXPECT_LE(count(lifted, is_lifted), 3);
+  EXPECT_EQ(count(lifted, is_lost), 0);
+  EXPECT_LE(ate_m, 0.015);
+  EXPECT_EQ(count(never, is_lifted), 0);
+  EXPECT_GT(count(never, is_lost), kFrames / 2);
+}
+
 TEST(SyntheticSceneVo, DeterministicForOneThread) {
   const VoRun a = RunVo();
   const VoRun b = RunVo();

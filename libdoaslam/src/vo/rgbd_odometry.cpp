@@ -62,6 +62,7 @@ void RgbdOdometryOptions::Validate() const {
   DOASLAM_CHECK_OPTION(kOwner, pnp_iterations, pnp_iterations >= 1);
   DOASLAM_CHECK_OPTION(kOwner, min_fallback_matches, min_fallback_matches >= 6);
   DOASLAM_CHECK_OPTION(kOwner, confirmed_observations, confirmed_observations >= 1);
+  DOASLAM_CHECK_OPTION(kOwner, min_free_map_points, min_free_map_points >= 0);
 }
 
 RgbdOdometry::RgbdOdometry(const PinholeCamera& camera, const RgbdOdometryOptions& options)
@@ -82,13 +83,31 @@ FrameResult RgbdOdometry::Track(const cv::Mat& image, const cv::Mat& depth_m, do
                      std::to_string(image.cols) + "x" + std::to_string(image.rows));
   }
   detail::RequireDepthOfCamera(depth_m, camera_, "RgbdOdometry::Track");
+  if (!exclusion_mask.empty() &&
+      (exclusion_mask.type() != CV_8UC1 || exclusion_mask.size() != size)) {
+    throw InputError("RgbdOdometry::Track: exclusion mask must be CV_8UC1 of the camera size " +
+                     std::to_string(size.width) + "x" + std::to_string(size.height) + ", got " +
+                     std::to_string(exclusion_mask.cols) + "x" +
+                     std::to_string(exclusion_mask.rows) + " of OpenCV type " +
+                     std::to_string(exclusion_mask.type()));
+  }
   cv::Mat gray = image;
   if (image.type() == CV_8UC3) cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
 
   FrameResult result;
   result.t_s = t_s;
-  Frame frame = MakeFrame(extractor_.Extract(gray, exclusion_mask, options_.masked_keypoints),
-                          depth_m, camera_, bf_, t_s);
+  // a mask that hides the whole map leaves nothing true to match, and descriptor matching may
+  // then pair the free pixels with copies of a repeating texture elsewhere (ALGORITHMS.md §6.3):
+  // such a frame keeps its masked keypoints, and they match like free ones but make no points
+  const Eigen::Isometry3d predicted_cam_from_world =
+      last_ok_ && has_velocity_ ? velocity_ * last_cam_from_world_ : last_cam_from_world_;
+  mask_lifted_ = initialised_ && !exclusion_mask.empty() && options_.min_free_map_points > 0 &&
+                 FreeMapPoints(exclusion_mask, predicted_cam_from_world,
+                               options_.min_free_map_points) < options_.min_free_map_points;
+  result.stats.mask_lifted = mask_lifted_;
+  const MaskedKeypoints masked = mask_lifted_ ? MaskedKeypoints::kFlag : options_.masked_keypoints;
+  Frame frame =
+      MakeFrame(extractor_.Extract(gray, exclusion_mask, masked), depth_m, camera_, bf_, t_s);
   const auto t1 = Clock::now();
   result.stats.features =
       static_cast<int>(std::count(frame.in_mask.begin(), frame.in_mask.end(), false));

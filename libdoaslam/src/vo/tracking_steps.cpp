@@ -34,6 +34,23 @@ bool ProjectToFrame(const PinholeCamera& camera, double bf, const Frame& frame,
 
 }  // namespace
 
+int RgbdOdometry::FreeMapPoints(const cv::Mat& exclusion_mask,
+                                const Eigen::Isometry3d& cam_from_world, int enough) const {
+  int n = 0;
+  for (int id : map_.LocalPointIds()) {
+    const MapPoint& p = map_.Points()[static_cast<std::size_t>(id)];
+    if (p.bad) continue;
+    const Eigen::Vector3d p_in_cam = cam_from_world * p.p_in_world;
+    if (p_in_cam.z() <= 0.0) continue;
+    const Eigen::Vector2d uv = camera_.Project(p_in_cam);
+    const int u = cvRound(uv.x());  // as the extractor tests a keypoint against the mask
+    const int v = cvRound(uv.y());
+    if (u < 0 || v < 0 || u >= exclusion_mask.cols || v >= exclusion_mask.rows) continue;
+    if (exclusion_mask.at<uchar>(v, u) == 0 && ++n >= enough) break;
+  }
+  return n;
+}
+
 int RgbdOdometry::Optimize(const Frame& frame, Tracked& tracked) const {
   std::vector<PoseObservation> obs;
   std::vector<std::size_t> kp_of_obs;

@@ -50,6 +50,9 @@ struct RgbdOdometryOptions {
   // confirmed_observations keyframes observed; they make no points (ALGORITHMS.md §6.7)
   MaskedKeypoints masked_keypoints = MaskedKeypoints::kDrop;
   int confirmed_observations = 2;
+  // an image whose free pixels receive fewer local-map points than this at the predicted pose
+  // keeps its masked keypoints and lets them match any point (0: never; ALGORITHMS.md §6.3)
+  int min_free_map_points = 30;
   void Validate() const;
 };
 
@@ -60,6 +63,7 @@ struct FrameStats {
   int inliers = 0;            // matches kept by the last pose optimisation
   int local_points = 0;       // map points of the local map
   bool keyframe = false;      // a keyframe was inserted
+  bool mask_lifted = false;   // the mask hid the map, so its keypoints matched too (§6.3)
   double extract_ms = 0.0;    // ORB extraction and frame construction
   double track_ms = 0.0;      // motion model or keyframe fallback with pose optimisation
   double local_map_ms = 0.0;  // local-map projection matching and pose optimisation
@@ -114,10 +118,15 @@ class RgbdOdometry {
                 Tracked& tracked) const;
   int Optimize(const Frame& frame, Tracked& tracked) const;
   bool NeedKeyframe(const Frame& frame, const Tracked& tracked) const;
-  /// Keyframes that must observe a map point before a keypoint in the mask may match it.
+  /// Keyframes that must observe a map point before a keypoint in the mask may match it: none
+  /// while the mask is lifted.
   std::size_t ConfirmedObservations() const {
-    return static_cast<std::size_t>(options_.confirmed_observations);
+    return mask_lifted_ ? 0 : static_cast<std::size_t>(options_.confirmed_observations);
   }
+  /// Local-map points that project onto pixels the exclusion mask leaves free, counted up to
+  /// `enough`.
+  int FreeMapPoints(const cv::Mat& exclusion_mask, const Eigen::Isometry3d& cam_from_world,
+                    int enough) const;
   /// Adds a keyframe and, when enabled, refines the window; returns the local BA time in ms.
   double InsertKeyframe(Frame frame, const Tracked& tracked);
 
@@ -130,6 +139,7 @@ class RgbdOdometry {
   bool initialised_ = false;
   bool last_ok_ = false;
   bool has_velocity_ = false;
+  bool mask_lifted_ = false;  // this frame's mask hides the map (FrameStats::mask_lifted)
   int frame_index_ = 0;
   int last_keyframe_frame_ = 0;
   int next_keyframe_id_ = 0;
