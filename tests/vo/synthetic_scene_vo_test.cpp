@@ -9,8 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#include "doaslam/error.hpp"
 #include "doaslam/eval/trajectory_error.hpp"
 #include "doaslam/vo/rgbd_odometry.hpp"
+#include "support/expect_error.hpp"
 #include "support/textured_room.hpp"
 
 namespace doaslam::vo {
@@ -207,6 +209,21 @@ TEST(SyntheticSceneVo, AMaskThatHidesTheWholeMapIsLiftedUntilTheMapReachesTheFre
   EXPECT_LE(ate_m, 0.015);
   EXPECT_EQ(count(never, is_lifted), 0);
   EXPECT_GT(count(never, is_lost), kFrames / 2);
+}
+
+TEST(SyntheticSceneVo, BadMasksAndOptionsAreRefused) {
+  const auto& img = Frames()[0];
+  RgbdOdometry vo(PinholeCamera{});
+  doaslam::testing::ExpectErrorContaining<InputError>(
+      [&] { vo.Track(img.gray, img.depth_m, 0.0, cv::Mat(240, 320, CV_8UC1, cv::Scalar(0))); },
+      {"RgbdOdometry::Track: exclusion mask must be CV_8UC1 of the camera size 640x480, got "
+       "320x240"});
+  doaslam::testing::ExpectErrorContaining<InputError>(
+      [&] { vo.Track(img.gray, img.depth_m, 0.0, cv::Mat(480, 640, CV_32F, cv::Scalar(0))); },
+      {"exclusion mask must be CV_8UC1", "got 640x480 of OpenCV type 5"});
+  doaslam::testing::ExpectErrorContaining<ConfigError>(
+      [] { RgbdOdometryOptions{.min_free_map_points = -1}.Validate(); },
+      {"RgbdOdometryOptions::min_free_map_points = -1", "violated: min_free_map_points >= 0"});
 }
 
 TEST(SyntheticSceneVo, DeterministicForOneThread) {
