@@ -267,7 +267,8 @@ TEST(SimulatedFusion, ZonesAreSizedForTheSequencesRobots) {
   std::istringstream csv(apps::FrameStatsCsv(agv));
   std::string line;
   std::getline(csv, line);
-  ASSERT_TRUE(line.ends_with(",inliers_on_moving,sounding_px,sounding_px_masked,dropped,mask_lifted"))
+  ASSERT_TRUE(
+      line.ends_with(",inliers_on_moving,sounding_px,sounding_px_masked,dropped,mask_lifted"))
       << line;
   std::size_t on_moving = 0, sounding_px = 0, masked_px = 0, rows = 0;
   while (std::getline(csv, line)) {
