@@ -216,8 +216,7 @@ TEST(SyntheticSceneVo, BadMasksAndOptionsAreRefused) {
   RgbdOdometry vo(PinholeCamera{});
   doaslam::testing::ExpectErrorContaining<InputError>(
       [&] { vo.Track(img.gray, img.depth_m, 0.0, cv::Mat(240, 320, CV_8UC1, cv::Scalar(0))); },
-      {"RgbdOdometry::Track: exclusion mask must be CV_8UC1 of the camera size 640x480, got "
-       "320x240"});
+      {"RgbdOdometry::Track: exclusion mask must be CV_8UC1 of 640x480, got 320x240"});
   doaslam::testing::ExpectErrorContaining<InputError>(
       [&] { vo.Track(img.gray, img.depth_m, 0.0, cv::Mat(480, 640, CV_32F, cv::Scalar(0))); },
       {"exclusion mask must be CV_8UC1", "got 640x480 of OpenCV type 5"});

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "doaslam/error.hpp"
+#include "vo/mask_check.hpp"
 #include "vo/quadtree_spread.hpp"
 
 namespace doaslam::vo {
@@ -202,10 +203,7 @@ OrbFeatures OrbExtractor::Extract(const cv::Mat& gray, const cv::Mat& exclusion_
   if (gray.empty() || gray.type() != CV_8UC1) {
     throw InputError("OrbExtractor::Extract: the image must be a non-empty CV_8UC1 image");
   }
-  if (!exclusion_mask.empty() &&
-      (exclusion_mask.type() != CV_8UC1 || exclusion_mask.size() != gray.size())) {
-    throw InputError("OrbExtractor::Extract: the exclusion mask must be CV_8UC1 of the image size");
-  }
+  doaslam::detail::RequireExclusionMask(exclusion_mask, gray.size(), "OrbExtractor::Extract");
 
   // pyramid: each level resized from the previous one (INTER_LINEAR)
   pyramid_.resize(static_cast<std::size_t>(options_.num_levels));

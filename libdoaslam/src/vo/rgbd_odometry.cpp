@@ -12,6 +12,7 @@
 
 #include "../geometry/depth_check.hpp"
 #include "doaslam/error.hpp"
+#include "vo/mask_check.hpp"
 
 namespace doaslam::vo {
 
@@ -83,14 +84,7 @@ FrameResult RgbdOdometry::Track(const cv::Mat& image, const cv::Mat& depth_m, do
                      std::to_string(image.cols) + "x" + std::to_string(image.rows));
   }
   detail::RequireDepthOfCamera(depth_m, camera_, "RgbdOdometry::Track");
-  if (!exclusion_mask.empty() &&
-      (exclusion_mask.type() != CV_8UC1 || exclusion_mask.size() != size)) {
-    throw InputError("RgbdOdometry::Track: exclusion mask must be CV_8UC1 of the camera size " +
-                     std::to_string(size.width) + "x" + std::to_string(size.height) + ", got " +
-                     std::to_string(exclusion_mask.cols) + "x" +
-                     std::to_string(exclusion_mask.rows) + " of OpenCV type " +
-                     std::to_string(exclusion_mask.type()));
-  }
+  detail::RequireExclusionMask(exclusion_mask, size, "RgbdOdometry::Track");
   cv::Mat gray = image;
   if (image.type() == CV_8UC3) cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
 

@@ -226,6 +226,10 @@ TEST(OrbExtractor, DeterministicAndValidated) {
   ExpectErrorContaining<InputError>(
       [&] { extractor.Extract(cv::Mat(480, 640, CV_8UC3)); },
       {"OrbExtractor::Extract: the image must be a non-empty CV_8UC1 image"});
+  ExpectErrorContaining<InputError>(
+      [&] { extractor.Extract(cv::Mat(480, 640, CV_8UC1), cv::Mat(480, 320, CV_8UC1)); },
+      {"OrbExtractor::Extract: exclusion mask must be CV_8UC1 of 640x480, got 320x480 of OpenCV "
+       "type 0"});
 }
 
 }  // namespace
