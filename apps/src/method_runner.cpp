@@ -245,7 +245,7 @@ StateCounts CountStates(const std::vector<vo::FrameResult>& frames) {
 std::string FrameStatsCsv(const RunOutput& output) {
   std::string csv = "frame,t_s,state,features,matched,inliers,local_points,keyframe,extract_ms,"
                     "track_ms,local_map_ms,mapping_ms,local_ba_ms,total_ms,inliers_on_moving,"
-                    "sounding_px,sounding_px_masked,dropped,mask_lifted\n";
+                    "sounding_px,sounding_px_masked,dropped,mask_lifted,too_fast\n";
   char line[400];
   for (std::size_t i = 0; i < output.frames.size(); ++i) {
     const auto& r = output.frames[i];
@@ -264,7 +264,8 @@ std::string FrameStatsCsv(const RunOutput& output) {
       csv += ',';
     }
     csv += i < output.dropped.size() && output.dropped[i] ? ",1" : ",0";
-    csv += s.mask_lifted ? ",1\n" : ",0\n";
+    csv += s.mask_lifted ? ",1" : ",0";
+    csv += s.too_fast ? ",1\n" : ",0\n";
   }
   return csv;
 }

@@ -160,8 +160,9 @@ void RegisterRunCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--stats", args->stats,
                   "CSV of per-frame state, counts, stage times, inliers on moving objects, zone "
-                  "pixels, whether --realtime dropped the image and whether the mask hid the "
-                  "map (mask_lifted: its keypoints matched too)");
+                  "pixels, whether --realtime dropped the image, whether the mask hid the map "
+                  "(mask_lifted: its keypoints matched too) and whether the pose found was "
+                  "refused as faster than the camera can move (too_fast: lost)");
   cmd->add_option("--calibration", args->calibration, "calibration.yaml to use instead of the folder's")
       ->check(CLI::ExistingFile);
   cmd->add_option("--masks", args->masks, "Folder for the exclusion mask of every image (PNG; doaslam eval mask scores them)");

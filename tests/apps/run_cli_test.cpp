@@ -357,13 +357,13 @@ TEST(RunCli, RealtimeReportsDroppedImages) {
   ASSERT_TRUE(std::getline(in, row));
   ASSERT_EQ(row, "frame,t_s,state,features,matched,inliers,local_points,keyframe,extract_ms,"
                  "track_ms,local_map_ms,mapping_ms,local_ba_ms,total_ms,inliers_on_moving,"
-                 "sounding_px,sounding_px_masked,dropped,mask_lifted");
+                 "sounding_px,sounding_px_masked,dropped,mask_lifted,too_fast");
   int rows = 0, dropped = 0;
   while (std::getline(in, row)) {
     std::vector<std::string> cells;
     std::stringstream fields(row);
     for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
-    ASSERT_EQ(cells.size(), 19u) << row;
+    ASSERT_EQ(cells.size(), 20u) << row;
     ++rows;
     ASSERT_TRUE(cells[17] == "0" || cells[17] == "1") << row;
     if (cells[17] == "0") continue;

@@ -268,7 +268,7 @@ TEST(SimulatedFusion, ZonesAreSizedForTheSequencesRobots) {
   std::string line;
   std::getline(csv, line);
   ASSERT_TRUE(
-      line.ends_with(",inliers_on_moving,sounding_px,sounding_px_masked,dropped,mask_lifted"))
+      line.ends_with(",sounding_px,sounding_px_masked,dropped,mask_lifted,too_fast"))
       << line;
   std::size_t on_moving = 0, sounding_px = 0, masked_px = 0, rows = 0;
   while (std::getline(csv, line)) {
@@ -276,9 +276,10 @@ TEST(SimulatedFusion, ZonesAreSizedForTheSequencesRobots) {
     std::vector<std::string> cells;
     std::stringstream cells_in(line);
     for (std::string cell; std::getline(cells_in, cell, ',');) cells.push_back(cell);
-    ASSERT_EQ(cells.size(), 19u) << line;
+    ASSERT_EQ(cells.size(), 20u) << line;
     EXPECT_EQ(cells[17], "0") << "no image is dropped outside --realtime";
     EXPECT_TRUE(cells[18] == "0" || cells[18] == "1") << line;
+    EXPECT_TRUE(cells[19] == "0" || (cells[19] == "1" && cells[2] == "lost")) << line;
     on_moving += std::stoul(cells[14]);
     if (cells[15].empty()) continue;  // no zones for this image
     sounding_px += std::stoul(cells[15]);

@@ -211,6 +211,47 @@ TEST(SyntheticSceneVo, AMaskThatHidesTheWholeMapIsLiftedUntilTheMapReachesTheFre
   EXPECT_GT(count(never, is_lost), kFrames / 2);
 }
 
+// The camera jumps from its pose of frame 10 to that of frame 59 (0.39 m) in one image interval
+// and then stands still there: no camera moves 12 m/s, so the pose found is refused
+// (FrameStats::too_fast, lost) until the time since the last tracked pose allows the distance
+// (3 m/s x dt + 0.05 m: 0.15, 0.25, 0.35 and then 0.45 m); then it relocalises at the right pose.
+// Without the bound the jump is tracked at once.
+TEST(SyntheticSceneVo, APoseFartherThanTheCameraCanMoveIsRefusedUntilTheTimeAllowsIt) {
+  constexpr int kLast = 10, kShown = 59, kImages = 20;
+  const auto run = [](const RgbdOdometryOptions& options) {
+    cv::setNumThreads(1);
+    RgbdOdometry vo(PinholeCamera{}, options);
+    std::vector<FrameResult> results;
+    for (int k = 0; k < kImages; ++k) {
+      const auto& img = Frames()[static_cast<std::size_t>(k <= kLast ? k : kShown)];
+      results.push_back(vo.Track(img.gray, img.depth_m, k / 30.0));
+    }
+    return results;
+  };
+  const Eigen::Vector3d shown_m = test::SyntheticPath(kShown).translation();
+  const double jump_m = (shown_m - test::SyntheticPath(kLast).translation()).norm();
+  ASSERT_GT(jump_m, 0.36);
+  ASSERT_LT(jump_m, 0.40);
+  const auto error_m = [&](const FrameResult& r) {
+    return (r.world_from_cam.translation() - shown_m).norm();
+  };
+  const std::vector<FrameResult> bounded = run({});
+  for (int k = 0; k < kImages; ++k) {
+    const bool refused = k > kLast && k <= kLast + 3;
+    EXPECT_EQ(bounded[k].stats.too_fast, refused) << k;
+    if (refused) {
+      EXPECT_EQ(bounded[k].state, TrackingState::kLost) << k;
+    }
+  }
+  EXPECT_EQ(bounded[kLast + 4].state, TrackingState::kRelocalised);
+  for (int k = kLast + 4; k < kImages; ++k) EXPECT_LT(error_m(bounded[k]), 0.01) << k;
+
+  const std::vector<FrameResult> unbounded = run(RgbdOdometryOptions{.max_speed_mps = 0.0});
+  EXPECT_NE(unbounded[kLast + 1].state, TrackingState::kLost);
+  for (int k = kLast + 1; k < kImages; ++k) EXPECT_LT(error_m(unbounded[k]), 0.01) << k;
+  for (const FrameResult& r : unbounded) EXPECT_FALSE(r.stats.too_fast) << r.t_s;
+}
+
 TEST(SyntheticSceneVo, BadMasksAndOptionsAreRefused) {
   const auto& img = Frames()[0];
   RgbdOdometry vo(PinholeCamera{});
@@ -223,6 +264,12 @@ TEST(SyntheticSceneVo, BadMasksAndOptionsAreRefused) {
   doaslam::testing::ExpectErrorContaining<ConfigError>(
       [] { RgbdOdometryOptions{.min_free_map_points = -1}.Validate(); },
       {"RgbdOdometryOptions::min_free_map_points = -1", "violated: min_free_map_points >= 0"});
+  doaslam::testing::ExpectErrorContaining<ConfigError>(
+      [] { RgbdOdometryOptions{.max_speed_mps = -1.0}.Validate(); },
+      {"RgbdOdometryOptions::max_speed_mps = -1", "violated: max_speed_mps >= 0"});
+  doaslam::testing::ExpectErrorContaining<ConfigError>(
+      [] { RgbdOdometryOptions{.speed_margin_m = -0.5}.Validate(); },
+      {"RgbdOdometryOptions::speed_margin_m = -0.5", "violated: speed_margin_m >= 0"});
 }
 
 TEST(SyntheticSceneVo, DeterministicForOneThread) {

@@ -64,6 +64,8 @@ void RgbdOdometryOptions::Validate() const {
   DOASLAM_CHECK_OPTION(kOwner, min_fallback_matches, min_fallback_matches >= 6);
   DOASLAM_CHECK_OPTION(kOwner, confirmed_observations, confirmed_observations >= 1);
   DOASLAM_CHECK_OPTION(kOwner, min_free_map_points, min_free_map_points >= 0);
+  DOASLAM_CHECK_OPTION(kOwner, max_speed_mps, max_speed_mps >= 0);
+  DOASLAM_CHECK_OPTION(kOwner, speed_margin_m, speed_margin_m >= 0);
 }
 
 RgbdOdometry::RgbdOdometry(const PinholeCamera& camera, const RgbdOdometryOptions& options)
@@ -127,6 +129,8 @@ FrameResult RgbdOdometry::Track(const cv::Mat& image, const cv::Mat& depth_m, do
       last_point_of_kp_ = map_.Keyframes().back().point_of_kp;
       initialised_ = true;
       last_ok_ = true;
+      last_tracked_center_ = Eigen::Vector3d::Zero();  // keyframe 0 is the world frame
+      last_tracked_t_s_ = t_s;
       result.state = TrackingState::kTracked;
       result.stats.keyframe = true;
     }
@@ -144,6 +148,12 @@ FrameResult RgbdOdometry::Track(const cv::Mat& image, const cv::Mat& depth_m, do
   const auto t2 = Clock::now();
   result.stats.track_ms = Ms(t1, t2);
   if (ok) ok = TrackLocalMap(frame, tracked);
+  // no camera jumps metres between two images: such a pose is a copy of a repeating texture
+  // (ALGORITHMS.md §6.3)
+  if (ok && TooFast(tracked.cam_from_world, t_s)) {
+    ok = false;
+    result.stats.too_fast = true;
+  }
   const auto t3 = Clock::now();
   result.stats.local_map_ms = Ms(t2, t3);
   result.stats.matched = tracked.matched;
@@ -170,6 +180,8 @@ FrameResult RgbdOdometry::Track(const cv::Mat& image, const cv::Mat& depth_m, do
       velocity_ = last_cam_from_world_ * previous_world_from_cam;
     }
     result.stats.keyframe = keyframe;
+    last_tracked_center_ = last_cam_from_world_.inverse().translation();
+    last_tracked_t_s_ = t_s;
     last_frame_ = std::move(frame);
     // a new keyframe's points are matchable from the next frame on
     last_point_of_kp_ = keyframe ? map_.Keyframes().back().point_of_kp : tracked.point_of_kp;
@@ -186,6 +198,13 @@ FrameResult RgbdOdometry::Track(const cv::Mat& image, const cv::Mat& depth_m, do
   result.stats.total_ms = Ms(t0, Clock::now());
   ++frame_index_;
   return result;
+}
+
+bool RgbdOdometry::TooFast(const Eigen::Isometry3d& cam_from_world, double t_s) const {
+  if (options_.max_speed_mps == 0.0) return false;
+  const double dt_s = std::max(t_s - last_tracked_t_s_, 0.0);
+  const double moved_m = (cam_from_world.inverse().translation() - last_tracked_center_).norm();
+  return moved_m > options_.max_speed_mps * dt_s + options_.speed_margin_m;
 }
 
 bool RgbdOdometry::NeedKeyframe(const Frame& frame, const Tracked& tracked) const {

@@ -53,6 +53,10 @@ struct RgbdOdometryOptions {
   // an image whose free pixels receive fewer local-map points than this at the predicted pose
   // keeps its masked keypoints and lets them match any point (0: never; ALGORITHMS.md §6.3)
   int min_free_map_points = 30;
+  // a pose farther from the last tracked one than max_speed_mps x the time between them plus
+  // speed_margin_m is refused and the frame is lost (0: no bound; ALGORITHMS.md §6.3)
+  double max_speed_mps = 3.0;
+  double speed_margin_m = 0.05;
   void Validate() const;
 };
 
@@ -64,6 +68,7 @@ struct FrameStats {
   int local_points = 0;       // map points of the local map
   bool keyframe = false;      // a keyframe was inserted
   bool mask_lifted = false;   // the mask hid the map, so its keypoints matched too (§6.3)
+  bool too_fast = false;      // the pose found was refused by the speed bound, so lost (§6.3)
   double extract_ms = 0.0;    // ORB extraction and frame construction
   double track_ms = 0.0;      // motion model or keyframe fallback with pose optimisation
   double local_map_ms = 0.0;  // local-map projection matching and pose optimisation
@@ -118,6 +123,8 @@ class RgbdOdometry {
                 Tracked& tracked) const;
   int Optimize(const Frame& frame, Tracked& tracked) const;
   bool NeedKeyframe(const Frame& frame, const Tracked& tracked) const;
+  /// True when `cam_from_world` at `t_s` lies beyond the speed bound from the last tracked pose.
+  bool TooFast(const Eigen::Isometry3d& cam_from_world, double t_s) const;
   /// Keyframes that must observe a map point before a keypoint in the mask may match it: none
   /// while the mask is lifted.
   std::size_t ConfirmedObservations() const {
@@ -146,6 +153,9 @@ class RgbdOdometry {
   Eigen::Isometry3d velocity_ =
       Eigen::Isometry3d::Identity();  // cam_from_world_k * world_from_cam_k-1
   Eigen::Isometry3d last_cam_from_world_ = Eigen::Isometry3d::Identity();
+  // the last pose that was tracked rather than predicted, and its time (the speed bound's origin)
+  Eigen::Vector3d last_tracked_center_ = Eigen::Vector3d::Zero();
+  double last_tracked_t_s_ = 0.0;
   Frame last_frame_;
   std::vector<int> last_point_of_kp_;
 };
