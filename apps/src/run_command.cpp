@@ -3,6 +3,7 @@
 // `doaslam run SEQ --method M`: one method of the family over a sequence: a TUM trajectory,
 // per-frame statistics and, on request, the masks it used.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -36,6 +37,8 @@ struct RunArgs {
   std::optional<double> source_radius_m;
   std::string association = ToString(PipelineOptions{}.association);
   bool realtime = false;
+  double max_speed_mps = vo::RgbdOdometryOptions{}.max_speed_mps;
+  bool local_ba = false;
 };
 
 void PrintSummary(const RunOutput& out, const RunRequest& request) {
@@ -106,6 +109,10 @@ MethodSpec ParseMethodOption(const std::string& name) {
 
 void Run(const RunArgs& args) {
   const MethodSpec method = ParseMethodOption(args.method);
+  if (!(args.max_speed_mps >= 0.0 && std::isfinite(args.max_speed_mps))) {
+    throw InputError("--max-speed " + Fmt("%g", args.max_speed_mps) +
+                     ": expected a speed >= 0 m/s (0: no bound)");
+  }
   dataset::SequenceOptions options;
   if (!args.calibration.empty()) options.calibration = args.calibration;
   const dataset::Sequence seq = dataset::Sequence::Open(args.seq, options);
@@ -114,6 +121,8 @@ void Run(const RunArgs& args) {
   RequireOutputFiles({{"-o", args.output}, {"--stats", args.stats}});
   RunRequest request{.method = method, .masks_dir = args.masks, .source_radius_m = args.source_radius_m};
   request.pipeline.realtime = args.realtime;
+  request.pipeline.odometry.max_speed_mps = args.max_speed_mps;
+  request.pipeline.odometry.local_ba = args.local_ba;
   try {
     request.pipeline.association = ParseDoaAssociation(args.association);
   } catch (const InputError& e) {
@@ -175,6 +184,13 @@ void RegisterRunCommand(CLI::App& app) {
                   "DOA frames of an image: 'union' of those in its interval, or the 'nearest' one")
       ->capture_default_str();
   cmd->add_flag("--realtime", args->realtime, "Replay at sensor rate and report dropped images");
+  cmd->add_option("--max-speed", args->max_speed_mps,
+                  "Fastest camera motion (m/s) a pose may imply since the last tracked one, plus "
+                  "0.05 m; a pose farther away is refused and its image lost (0: no bound)")
+      ->capture_default_str();
+  cmd->add_flag("--local-ba", args->local_ba,
+                "Bundle-adjust the window of keyframes and their points at every new keyframe "
+                "(off by default: docs/ALGORITHMS.md 6.6)");
   cmd->callback([args] { Run(*args); });
 }
 
