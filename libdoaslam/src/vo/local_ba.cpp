@@ -17,9 +17,11 @@ namespace doaslam::vo {
 
 namespace {
 
-// whitened (u, v, u_right) residual of a point in a keyframe; pose = [angle-axis, t] cam_from_world
+// whitened residual of a point in a keyframe, pose = [angle-axis, t] cam_from_world: the
+// reprojection (u, v) with the keypoint's octave sigma and, with depth, the disparity bf/z against
+// the measured one, bf/depth = u - u_right, with the depth sensor's (ALGORITHMS.md §6.6)
 struct StereoReprojection {
-  double u, v, u_right, inv_sigma;
+  double u, v, u_right, inv_sigma, inv_sigma_disparity;
   const PinholeCamera* cam;
   double bf;
 
@@ -35,7 +37,8 @@ struct StereoReprojection {
     const T v_hat = T(cam->fy) * p[1] * iz + T(cam->cy);
     residual[0] = (u_hat - T(u)) * T(inv_sigma);
     residual[1] = (v_hat - T(v)) * T(inv_sigma);
-    residual[2] = u_right >= 0.0 ? (u_hat - T(bf) * iz - T(u_right)) * T(inv_sigma) : T(0.0);
+    residual[2] =
+        u_right >= 0.0 ? (T(bf) * iz - T(u - u_right)) * T(inv_sigma_disparity) : T(0.0);
     return true;
   }
 };
@@ -69,6 +72,7 @@ void LocalBaOptions::Validate() const {
   DOASLAM_CHECK_OPTION(kOwner, final_iterations, final_iterations >= 0);
   DOASLAM_CHECK_OPTION(kOwner, chi2_mono, chi2_mono > 0);
   DOASLAM_CHECK_OPTION(kOwner, chi2_stereo, chi2_stereo > 0);
+  DOASLAM_CHECK_OPTION(kOwner, disparity_sigma_px, disparity_sigma_px > 0);
   DOASLAM_CHECK_OPTION(kOwner, fixed_keyframes, fixed_keyframes >= 1);
 }
 
@@ -106,7 +110,8 @@ LocalBaResult RunLocalBa(LocalMap& map, const PinholeCamera& camera, double bf,
       const bool stereo = f.u_right[k] >= 0.0;
       auto* cost = new ceres::AutoDiffCostFunction<StereoReprojection, 3, 6, 3>(
           new StereoReprojection{f.uv[k].x(), f.uv[k].y(), f.u_right[k],
-                                 1.0 / scales[static_cast<std::size_t>(f.octave[k])], &camera, bf});
+                                 1.0 / scales[static_cast<std::size_t>(f.octave[k])],
+                                 1.0 / options.disparity_sigma_px, &camera, bf});
       ceres::LossFunction* loss =
           robust ? new ceres::HuberLoss(std::sqrt(stereo ? options.chi2_stereo : options.chi2_mono))
                  : nullptr;
@@ -134,9 +139,9 @@ LocalBaResult RunLocalBa(LocalMap& map, const PinholeCamera& camera, double bf,
     const Observation& o = obs[j];
     const Frame& f = kfs[o.kf].frame;
     const auto k = static_cast<std::size_t>(o.kp);
-    const StereoReprojection r{f.uv[k].x(),  f.uv[k].y(),
-                               f.u_right[k], 1.0 / scales[static_cast<std::size_t>(f.octave[k])],
-                               &camera,      bf};
+    const StereoReprojection r{f.uv[k].x(), f.uv[k].y(), f.u_right[k],
+                               1.0 / scales[static_cast<std::size_t>(f.octave[k])],
+                               1.0 / options.disparity_sigma_px, &camera, bf};
     const Eigen::Isometry3d T = FromParams(poses[o.kf]);
     const Eigen::Vector3d& p = points[static_cast<std::size_t>(o.point)].p_in_world;
     double e[3];

@@ -2,6 +2,7 @@
 // Copyright (c) doaslam authors
 #include "doaslam/vo/local_ba.hpp"
 
+#include <cstdio>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -65,6 +66,57 @@ TEST(LocalBa, PullsAPerturbedKeyframeBackAndDropsAnOutlier) {
   EXPECT_EQ(map.Keyframes().back().point_of_kp[7], -1);
 }
 
+// Two keyframes 0.3 m apart see 150 points at exact pixels, with depths off by 2 mm (sigma, each
+// keyframe its own draw), so the points that keyframe 0's depths made lie off too. The disparity
+// residuals weigh the depths by disparity_sigma_px: at 0.05 px (2 mm at 1.5–3 m is 0.009–0.036 px
+// with bf = 40 px m) the points stay near the mean of the two depths, at 5 px the exact pixels
+// triangulate them.
+TEST(LocalBa, TheDisparitySigmaWeighsTheDepthsAgainstTheReprojections) {
+  const PinholeCamera cam;
+  const std::vector<double> scales = {1.0};
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> xy(-0.8, 0.8), z(1.5, 3.0);
+  std::normal_distribution<double> depth_noise_m(0.0, 0.002);
+  std::vector<Eigen::Vector3d> truth;
+  for (int i = 0; i < 150; ++i) truth.emplace_back(xy(rng), xy(rng), z(rng));
+  const auto noisy = [&](Keyframe kf) {
+    for (std::size_t i = 0; i < kf.frame.Size(); ++i) {
+      kf.frame.depth_m[i] += depth_noise_m(rng);
+      kf.frame.u_right[i] = kf.frame.uv[i].x() - kBf / kf.frame.depth_m[i];
+    }
+    return kf;
+  };
+  Eigen::Isometry3d cam1 = Eigen::Isometry3d::Identity();
+  cam1.translation() = Eigen::Vector3d(-0.3, 0.0, 0.0);
+  const Keyframe kf0 = noisy(Observe(0, Eigen::Isometry3d::Identity(), truth, cam));
+  const Keyframe kf1_noisy = noisy(Observe(1, cam1, truth, cam));
+
+  const auto point_error_m = [&](double disparity_sigma_px) {
+    LocalMap map(5);
+    map.AddKeyframe(kf0, cam, scales, 10.0, 0);
+    Keyframe kf1 = kf1_noisy;
+    kf1.point_of_kp = map.Keyframes().front().point_of_kp;
+    map.AddKeyframe(std::move(kf1), cam, scales, 10.0, 0);
+    const LocalBaResult r =
+        RunLocalBa(map, cam, kBf, scales, {.disparity_sigma_px = disparity_sigma_px});
+    EXPECT_EQ(r.num_outliers, 0);
+    double sum_m = 0.0;
+    const std::vector<int>& point_of_kp = map.Keyframes().front().point_of_kp;
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+      sum_m += (map.Points()[static_cast<std::size_t>(point_of_kp[i])].p_in_world - truth[i]).norm();
+    }
+    return sum_m / static_cast<double>(truth.size());
+  };
+  const double depth_trusted_m = point_error_m(0.05);
+  const double pixels_trusted_m = point_error_m(5.0);
+  std::printf("mean point error: %.2f mm trusting the depths, %.2f mm trusting the pixels\n",
+              1e3 * depth_trusted_m, 1e3 * pixels_trusted_m);
+  // the mean of two depths with sigma 2 mm errs by 1.4 mm (rms) along the ray
+  EXPECT_GT(depth_trusted_m, 0.0006);
+  EXPECT_LT(depth_trusted_m, 0.002);
+  EXPECT_LT(pixels_trusted_m, 0.5 * depth_trusted_m);
+}
+
 TEST(LocalBa, OneKeyframeIsLeftAloneAndOptionsAreValidated) {
   const PinholeCamera cam;
   LocalMap map(5);
@@ -74,6 +126,9 @@ TEST(LocalBa, OneKeyframeIsLeftAloneAndOptionsAreValidated) {
   ExpectErrorContaining<ConfigError>(
       [] { LocalBaOptions{.fixed_keyframes = 0}.Validate(); },
       {"LocalBaOptions::fixed_keyframes = 0", "violated: fixed_keyframes >= 1"});
+  ExpectErrorContaining<ConfigError>(
+      [] { LocalBaOptions{.disparity_sigma_px = 0.0}.Validate(); },
+      {"LocalBaOptions::disparity_sigma_px = 0", "violated: disparity_sigma_px > 0"});
   // with local BA on, a window of no more keyframes than are held fixed would never refine one
   RgbdOdometryOptions odometry{.local_ba = true, .keyframe_window = 1};
   ExpectErrorContaining<ConfigError>(
