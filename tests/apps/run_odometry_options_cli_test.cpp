@@ -124,9 +124,9 @@ TEST(RunOdometryOptionsCli, MaxSpeedRefusesAJumpOfARealRecordingUntilTheTimeAllo
   const auto [bounded, bounded_traj] = run("", "3");
   const auto [unbounded, unbounded_traj] = run(" --max-speed 0", "0");
   ASSERT_EQ(bounded.size(), unbounded.size());
-  ASSERT_GT(bounded.size(), 50u);
+  ASSERT_EQ(bounded_traj.size(), bounded.size());  // vo has a pose for every image
+  ASSERT_EQ(unbounded_traj.size(), unbounded.size());
 
-  // the images of the splice are those from index 45 on (the slice associates 114 of 120)
   std::size_t refused = 0, first_refused = 0;
   for (std::size_t i = 0; i < bounded.size(); ++i) {
     if (!bounded[i].too_fast) continue;
@@ -134,7 +134,11 @@ TEST(RunOdometryOptionsCli, MaxSpeedRefusesAJumpOfARealRecordingUntilTheTimeAllo
     if (refused++ == 0) first_refused = i;
   }
   EXPECT_EQ(refused, 1u);
-  ASSERT_GT(first_refused, 0u);
+  ASSERT_GE(first_refused, 2u);
+  ASSERT_LT(first_refused + 1, bounded.size());
+  // the image before the refused one is the first after the cut, which the motion model lost
+  EXPECT_LT(bounded_traj[first_refused - 2].t_s, spliced.cut_from_s);
+  EXPECT_GE(bounded_traj[first_refused - 1].t_s, spliced.cut_from_s);
   EXPECT_EQ(bounded[first_refused - 1].state, "lost");
   EXPECT_EQ(bounded[first_refused + 1].state, "relocalised");
   EXPECT_EQ(unbounded[first_refused].state, "relocalised");

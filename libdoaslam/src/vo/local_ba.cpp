@@ -19,7 +19,7 @@ namespace {
 
 // whitened residual of a point in a keyframe, pose = [angle-axis, t] cam_from_world: the
 // reprojection (u, v) with the keypoint's octave sigma and, with depth, the disparity bf/z against
-// the measured one, bf/depth = u - u_right, with the depth sensor's (ALGORITHMS.md §6.6)
+// the measured one, bf/depth = u - u_right, with the depth sensor's sigma (ALGORITHMS.md §6.6)
 struct StereoReprojection {
   double u, v, u_right, inv_sigma, inv_sigma_disparity;
   const PinholeCamera* cam;
