@@ -8,13 +8,13 @@
 #include <fstream>
 #include <iterator>
 #include <regex>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "support/cli_run.hpp"
+#include "support/csv_cells.hpp"
 #include "doaslam/dataset/calibration.hpp"
 #include "doaslam/dataset/sequence.hpp"
 #include "doaslam/dataset/trajectory_io.hpp"
@@ -281,21 +281,15 @@ TEST(RunCli, DoaWeightMapReproducesTheRunOnTheAudio) {
   // same with the map, not with the peaks alone
   const auto masked_px = [&](const std::string& name) {
     std::ifstream in(dir.Path() / (name + ".csv"));
-    const auto cells_of = [](const std::string& line) {
-      std::vector<std::string> cells;
-      std::stringstream fields(line);
-      for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
-      return cells;
-    };
     std::string line;
     std::getline(in, line);
-    const auto header = cells_of(line);
+    const auto header = testing::CsvCells(line);
     const auto column = static_cast<std::size_t>(
         std::find(header.begin(), header.end(), "sounding_px_masked") - header.begin());
     EXPECT_LT(column, header.size()) << line;
     long long total = 0;
     while (std::getline(in, line)) {
-      const auto cells = cells_of(line);
+      const auto cells = testing::CsvCells(line);
       if (column < cells.size() && !cells[column].empty()) total += std::stoll(cells[column]);
     }
     return total;
@@ -360,9 +354,7 @@ TEST(RunCli, RealtimeReportsDroppedImages) {
                  "sounding_px,sounding_px_masked,dropped,mask_lifted,too_fast");
   int rows = 0, dropped = 0;
   while (std::getline(in, row)) {
-    std::vector<std::string> cells;
-    std::stringstream fields(row);
-    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+    const std::vector<std::string> cells = testing::CsvCells(row);
     ASSERT_EQ(cells.size(), 20u) << row;
     ++rows;
     ASSERT_TRUE(cells[17] == "0" || cells[17] == "1") << row;

@@ -15,6 +15,7 @@
 
 #include "doaslam/dataset/trajectory_io.hpp"
 #include "support/cli_run.hpp"
+#include "support/csv_cells.hpp"
 #include "support/temp_dir.hpp"
 #include "support/tum_slice.hpp"
 
@@ -93,9 +94,7 @@ std::vector<StatsRow> ReadStats(const fs::path& file) {
   std::string line;
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream fields(line);
-    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+    const std::vector<std::string> cells = testing::CsvCells(line);
     EXPECT_EQ(cells.size(), 20u) << line;
     if (cells.size() != 20u) continue;
     rows.push_back({.state = cells[2], .too_fast = cells[19] == "1",

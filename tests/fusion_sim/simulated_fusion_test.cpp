@@ -22,6 +22,7 @@
 #include "doaslam/eval/trajectory_error.hpp"
 #include "doaslam/sim/sequence_generator.hpp"
 #include "method_runner.hpp"
+#include "support/csv_cells.hpp"
 #include "support/temp_dir.hpp"
 
 namespace doaslam {
@@ -273,9 +274,7 @@ TEST(SimulatedFusion, ZonesAreSizedForTheSequencesRobots) {
   std::size_t on_moving = 0, sounding_px = 0, masked_px = 0, rows = 0;
   while (std::getline(csv, line)) {
     ++rows;
-    std::vector<std::string> cells;
-    std::stringstream cells_in(line);
-    for (std::string cell; std::getline(cells_in, cell, ',');) cells.push_back(cell);
+    const std::vector<std::string> cells = testing::CsvCells(line);
     ASSERT_EQ(cells.size(), 20u) << line;
     EXPECT_EQ(cells[17], "0") << "no image is dropped outside --realtime";
     EXPECT_TRUE(cells[18] == "0" || cells[18] == "1") << line;
