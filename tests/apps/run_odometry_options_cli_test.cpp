@@ -7,13 +7,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "doaslam/dataset/trajectory_io.hpp"
+#include "doaslam/dataset/tum_list.hpp"
 #include "support/cli_run.hpp"
 #include "support/csv_cells.hpp"
 #include "support/temp_dir.hpp"
@@ -27,21 +27,6 @@ using doaslam::testing::Contains;
 using doaslam::testing::kTumSlice;
 constexpr auto Doaslam = doaslam::testing::RunDoaslam;
 namespace fs = std::filesystem;
-
-// the slice's rows of a TUM list ("t path"), comments dropped
-std::vector<std::pair<double, std::string>> ReadList(const fs::path& file) {
-  std::vector<std::pair<double, std::string>> rows;
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    double t_s = 0.0;
-    std::string path;
-    fields >> t_s >> path;
-    rows.emplace_back(t_s, path);
-  }
-  return rows;
-}
 
 // The slice with images first_cut..last_cut-1 taken out and the later ones moved back in time to
 // follow on at the camera's rate: the camera jumps in one image interval by as much as it moved
@@ -58,17 +43,17 @@ Spliced SplicedSlice(const testing::TempDir& dir, int first_cut, int last_cut) {
   fs::create_directories(out);
   fs::create_directory_symlink(fs::absolute(kTumSlice / "rgb"), out / "rgb");
   fs::create_directory_symlink(fs::absolute(kTumSlice / "depth"), out / "depth");
-  const auto rgb = ReadList(kTumSlice / "rgb.txt");
-  const double cut_from_s = rgb[static_cast<std::size_t>(first_cut)].first - 0.005;
-  const double cut_to_s = rgb[static_cast<std::size_t>(last_cut)].first - 0.005;
+  const auto rgb = dataset::ReadTumList(kTumSlice / "rgb.txt");
+  const double cut_from_s = rgb[static_cast<std::size_t>(first_cut)].t_s - 0.005;
+  const double cut_to_s = rgb[static_cast<std::size_t>(last_cut)].t_s - 0.005;
   const double shift_s = cut_to_s - cut_from_s;
   for (const std::string name : {"rgb.txt", "depth.txt"}) {
-    std::ofstream list(out / name);
-    list.precision(17);
-    for (const auto& [t_s, path] : ReadList(kTumSlice / name)) {
-      if (t_s < cut_from_s) list << t_s << ' ' << path << '\n';
-      if (t_s >= cut_to_s) list << t_s - shift_s << ' ' << path << '\n';
+    std::vector<dataset::StampedPath> kept;
+    for (const dataset::StampedPath& entry : dataset::ReadTumList(kTumSlice / name)) {
+      if (entry.t_s < cut_from_s) kept.push_back(entry);
+      if (entry.t_s >= cut_to_s) kept.push_back({entry.t_s - shift_s, entry.path});
     }
+    dataset::WriteTumList(out / name, "spliced from " + name + " of the TUM slice", kept);
   }
   return {out, cut_from_s, shift_s};
 }
