@@ -127,7 +127,8 @@ void BM_OptimizePose400(benchmark::State& state) {
   }
   for (auto _ : state) {
     // from the identity, about 4 cm and no rotation off
-    benchmark::DoNotOptimize(OptimizePose(obs, Eigen::Isometry3d::Identity(), cam, 40.0));
+    benchmark::DoNotOptimize(
+        OptimizePose(obs, Eigen::Isometry3d::Identity(), cam, {.bf_px_m = 40.0}));
   }
   state.SetItemsProcessed(state.iterations());
 }

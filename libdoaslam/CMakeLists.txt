@@ -37,6 +37,7 @@ doaslam_add_library(NAME core
     src/vo/quadtree_spread.cpp
     src/vo/rgbd_odometry.cpp
     src/vo/tracking_steps.cpp
+    src/vo/virtual_stereo.cpp
   PUBLIC_LINK Eigen3::Eigen ${OpenCV_LIBS}
   PRIVATE_LINK PkgConfig::SAMPLERATE PkgConfig::FFTW3F Ceres::ceres)
 target_include_directories(doaslam_core PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/include)

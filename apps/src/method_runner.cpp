@@ -143,6 +143,7 @@ RunOutput RunOnSequence(const dataset::Sequence& seq, const RunRequest& request,
   const bool has_masks = !seq.MaskList().empty();
 
   PipelineOptions options = request.pipeline;
+  options.odometry.disparity_sigma_px = cal.depth_disparity_sigma_px;
   if (source_radius) options.zones.source_radius_m = source_radius->radius_m;
   RunOutput out;
   out.source_radius = source_radius;

@@ -17,9 +17,12 @@ namespace doaslam::dataset {
 
 namespace {
 
-PinholeCamera ReadCamera(const detail::YamlNode& node, double* depth_scale) {
-  node.RequireMap({"width", "height", "fx", "fy", "cx", "cy", "distortion", "depth_scale"});
-  PinholeCamera camera{
+// the camera block: intrinsics, depth scale and depth sigma
+void ReadCamera(const detail::YamlNode& node, Calibration& calibration) {
+  node.RequireMap({"width", "height", "fx", "fy", "cx", "cy", "distortion", "depth_scale",
+                   "depth_disparity_sigma_px"});
+  PinholeCamera& camera = calibration.camera;
+  camera = {
       .width = node.Int("width"),
       .height = node.Int("height"),
       .fx = node.Double("fx"),
@@ -31,8 +34,10 @@ PinholeCamera ReadCamera(const detail::YamlNode& node, double* depth_scale) {
     const auto k = node.Child("distortion").Doubles(5);
     std::copy(k.begin(), k.end(), camera.distortion.begin());
   }
-  *depth_scale = node.Has("depth_scale") ? node.Double("depth_scale") : 5000.0;
-  return camera;
+  if (node.Has("depth_scale")) calibration.depth_scale = node.Double("depth_scale");
+  if (node.Has("depth_disparity_sigma_px")) {
+    calibration.depth_disparity_sigma_px = node.Double("depth_disparity_sigma_px");
+  }
 }
 
 ArrayGeometry ReadArray(const detail::YamlNode& node) {
@@ -97,6 +102,8 @@ void Calibration::Validate() const {
   Within("camera", [&] {
     camera.Validate();
     DOASLAM_CHECK_RANGE("Calibration", depth_scale, kMinDepthScale, kMaxDepthScale);
+    DOASLAM_CHECK_OPTION("Calibration", depth_disparity_sigma_px,
+                         depth_disparity_sigma_px > 0 && depth_disparity_sigma_px <= 100);
   });
   if (array) Within("array", [&] { array->Validate(); });
   if (audio) {
@@ -119,7 +126,7 @@ Calibration ReadCalibration(const std::filesystem::path& file) {
   const auto root = detail::LoadYamlFile(file);
   root.RequireMap({"camera", "audio", "array", "T_cam_array"});
   Calibration calibration;
-  calibration.camera = ReadCamera(root.Child("camera"), &calibration.depth_scale);
+  ReadCamera(root.Child("camera"), calibration);
   if (root.Has("audio")) {
     const auto audio = root.Child("audio");
     audio.RequireMap({"sample_rate_hz", "channels"});
@@ -167,6 +174,8 @@ void WriteCalibration(const std::filesystem::path& file, const Calibration& cali
   }
   text += "]  # k1, k2, p1, p2, k3\n";
   text += "  depth_scale: " + Num(calibration.depth_scale) + "  # depth PNG units per metre\n";
+  text += "  depth_disparity_sigma_px: " + Num(calibration.depth_disparity_sigma_px) +
+          "  # sigma of a depth's disparity bf/depth\n";
   if (calibration.audio) {
     text += "audio:\n  sample_rate_hz: " + Num(calibration.audio->sample_rate_hz) +
             "\n  channels: " + std::to_string(calibration.audio->channels) + "\n";

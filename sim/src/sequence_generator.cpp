@@ -87,8 +87,11 @@ void GenerateSequence(const dataset::Scenario& s, const std::filesystem::path& d
     if (options.progress) options.progress(k + 1, num_frames);
   }
 
+  // the rendered depth is exact up to the PNG's unit, and the optional noise (depth_noise.hpp)
+  // quantises the disparity to 1/8 px: 0.25 px leaves room for the blur at depth edges
   dataset::Calibration calibration{.camera = renderer.Intrinsics(),
                                    .depth_scale = s.camera.depth_scale,
+                                   .depth_disparity_sigma_px = 0.25,
                                    .array = AzureKinectArray(),
                                    .cam_from_array = s.rig.cam_from_array};
   if (options.audio) {

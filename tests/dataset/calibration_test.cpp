@@ -22,6 +22,7 @@ Calibration FullCalibration() {
   c.camera = {.width = 320, .height = 240, .fx = 262.5, .fy = 261.25, .cx = 159.5, .cy = 119.75,
               .distortion = {0.1, -0.2, 0.001, -0.002, 0.3}};
   c.depth_scale = 1000.0;
+  c.depth_disparity_sigma_px = 0.25;
   c.audio = AudioFormat{.sample_rate_hz = 16000.0, .channels = 7};
   c.array = AzureKinectArray();
   c.cam_from_array = AzureKinectCamFromArray();
@@ -35,6 +36,7 @@ TEST(Calibration, WriteReadRoundTripIsExact) {
   const Calibration read = ReadCalibration(dir.Path() / "calibration.yaml");
   EXPECT_EQ(read.camera, written.camera);
   EXPECT_EQ(read.depth_scale, written.depth_scale);
+  EXPECT_EQ(read.depth_disparity_sigma_px, 0.25);
   EXPECT_EQ(read.audio, written.audio);
   ASSERT_TRUE(read.array.has_value());
   EXPECT_EQ(read.array->name, "azure-kinect");
@@ -83,6 +85,7 @@ TEST(Calibration, BuiltinArrayByNameAndDefaults) {
                               "array: {name: azure-kinect}\n");
   const Calibration c = ReadCalibration(file);
   EXPECT_EQ(c.depth_scale, 5000.0);
+  EXPECT_EQ(c.depth_disparity_sigma_px, 1.0);
   EXPECT_FALSE(c.camera.HasDistortion());
   ASSERT_TRUE(c.array.has_value());
   EXPECT_EQ(c.array->NumMics(), 7);
@@ -140,6 +143,16 @@ INSTANTIATE_TEST_SUITE_P(
                            "  fx: 5\n  fy: 5\n  cx: 3\n  cy: 2\n  depth_scale: 0.5\n",
                        {"calibration.yaml:8: camera.depth_scale: Calibration::depth_scale = 0.5; "
                         "violated: 1 <= depth_scale <= 1e+06"}},
+        BadCalibration{"depth_disparity_sigma_zero",
+                       std::string(kCameraHead) +
+                           "  fx: 5\n  fy: 5\n  cx: 3\n  cy: 2\n  depth_disparity_sigma_px: 0\n",
+                       {"calibration.yaml:8: camera.depth_disparity_sigma_px: "
+                        "Calibration::depth_disparity_sigma_px = 0; violated: "
+                        "depth_disparity_sigma_px > 0 && depth_disparity_sigma_px <= 100"}},
+        BadCalibration{"depth_disparity_sigma_nan",
+                       std::string(kCameraHead) +
+                           "  fx: 5\n  fy: 5\n  cx: 3\n  cy: 2\n  depth_disparity_sigma_px: .nan\n",
+                       {"calibration.yaml:8: camera.depth_disparity_sigma_px"}},
         BadCalibration{"audio_rate_beyond_range",
                        std::string(kCameraHead) +
                            "  fx: 5\n  fy: 5\n  cx: 3\n  cy: 2\naudio:\n  sample_rate_hz: 1e9\n"

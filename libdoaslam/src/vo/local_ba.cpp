@@ -18,12 +18,12 @@ namespace doaslam::vo {
 namespace {
 
 // whitened residual of a point in a keyframe, pose = [angle-axis, t] cam_from_world: the
-// reprojection (u, v) with the keypoint's octave sigma and, with depth, the disparity bf/z against
-// the measured one, bf/depth = u - u_right, with the depth sensor's sigma (ALGORITHMS.md §6.6)
+// reprojection (u, v) with the keypoint's octave sigma and, with depth, the disparity residual of
+// VirtualStereo (ALGORITHMS.md §6.6)
 struct StereoReprojection {
-  double u, v, u_right, inv_sigma, inv_sigma_disparity;
+  double u, v, u_right, inv_sigma;
   const PinholeCamera* cam;
-  double bf;
+  const VirtualStereo* stereo;
 
   template <typename T>
   bool operator()(const T* pose, const T* point, T* residual) const {
@@ -37,8 +37,7 @@ struct StereoReprojection {
     const T v_hat = T(cam->fy) * p[1] * iz + T(cam->cy);
     residual[0] = (u_hat - T(u)) * T(inv_sigma);
     residual[1] = (v_hat - T(v)) * T(inv_sigma);
-    residual[2] =
-        u_right >= 0.0 ? (T(bf) * iz - T(u - u_right)) * T(inv_sigma_disparity) : T(0.0);
+    residual[2] = u_right >= 0.0 ? stereo->DisparityResidual(iz, u, u_right) : T(0.0);
     return true;
   }
 };
@@ -72,13 +71,13 @@ void LocalBaOptions::Validate() const {
   DOASLAM_CHECK_OPTION(kOwner, final_iterations, final_iterations >= 0);
   DOASLAM_CHECK_OPTION(kOwner, chi2_mono, chi2_mono > 0);
   DOASLAM_CHECK_OPTION(kOwner, chi2_stereo, chi2_stereo > 0);
-  DOASLAM_CHECK_OPTION(kOwner, disparity_sigma_px, disparity_sigma_px > 0);
   DOASLAM_CHECK_OPTION(kOwner, fixed_keyframes, fixed_keyframes >= 1);
 }
 
-LocalBaResult RunLocalBa(LocalMap& map, const PinholeCamera& camera, double bf,
+LocalBaResult RunLocalBa(LocalMap& map, const PinholeCamera& camera, const VirtualStereo& stereo,
                          const std::vector<double>& scales, const LocalBaOptions& options) {
   options.Validate();
+  stereo.Validate();
   LocalBaResult result;
   auto& kfs = map.Keyframes();
   auto& points = map.Points();
@@ -107,14 +106,13 @@ LocalBaResult RunLocalBa(LocalMap& map, const PinholeCamera& camera, double bf,
       const Observation& o = obs[j];
       const Frame& f = kfs[o.kf].frame;
       const auto k = static_cast<std::size_t>(o.kp);
-      const bool stereo = f.u_right[k] >= 0.0;
+      const bool with_depth = f.u_right[k] >= 0.0;
       auto* cost = new ceres::AutoDiffCostFunction<StereoReprojection, 3, 6, 3>(
           new StereoReprojection{f.uv[k].x(), f.uv[k].y(), f.u_right[k],
-                                 1.0 / scales[static_cast<std::size_t>(f.octave[k])],
-                                 1.0 / options.disparity_sigma_px, &camera, bf});
-      ceres::LossFunction* loss =
-          robust ? new ceres::HuberLoss(std::sqrt(stereo ? options.chi2_stereo : options.chi2_mono))
-                 : nullptr;
+                                 1.0 / scales[static_cast<std::size_t>(f.octave[k])], &camera,
+                                 &stereo});
+      const double chi2_gate = with_depth ? options.chi2_stereo : options.chi2_mono;
+      ceres::LossFunction* loss = robust ? new ceres::HuberLoss(std::sqrt(chi2_gate)) : nullptr;
       problem.AddResidualBlock(cost, loss, poses[o.kf].data(),
                                points[static_cast<std::size_t>(o.point)].p_in_world.data());
     }
@@ -140,15 +138,15 @@ LocalBaResult RunLocalBa(LocalMap& map, const PinholeCamera& camera, double bf,
     const Frame& f = kfs[o.kf].frame;
     const auto k = static_cast<std::size_t>(o.kp);
     const StereoReprojection r{f.uv[k].x(), f.uv[k].y(), f.u_right[k],
-                               1.0 / scales[static_cast<std::size_t>(f.octave[k])],
-                               1.0 / options.disparity_sigma_px, &camera, bf};
+                               1.0 / scales[static_cast<std::size_t>(f.octave[k])], &camera,
+                               &stereo};
     const Eigen::Isometry3d T = FromParams(poses[o.kf]);
     const Eigen::Vector3d& p = points[static_cast<std::size_t>(o.point)].p_in_world;
     double e[3];
     r(poses[o.kf].data(), p.data(), e);
-    const bool stereo = f.u_right[k] >= 0.0;
+    const bool with_depth = f.u_right[k] >= 0.0;
     const double chi2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
-    if ((T * p).z() <= 0.0 || chi2 > (stereo ? options.chi2_stereo : options.chi2_mono)) {
+    if ((T * p).z() <= 0.0 || chi2 > (with_depth ? options.chi2_stereo : options.chi2_mono)) {
       inlier[j] = false;
       ++result.num_outliers;
     }

@@ -30,6 +30,31 @@ void ApplyUpdate(const Eigen::Matrix<double, 6, 1>& dx, Eigen::Isometry3d& T) {
   T = out;
 }
 
+// whitened residual of an observation at pose T: the reprojection (u, v) over the octave sigma and,
+// with depth, the disparity residual of VirtualStereo; its Jacobian in the left perturbation
+// [omega; v] when J is given (ALGORITHMS.md §6.4). False for a point behind the camera.
+bool Whitened(const PoseObservation& o, const Eigen::Isometry3d& T, const PinholeCamera& camera,
+              const VirtualStereo& stereo, Eigen::Vector3d& e, Eigen::Matrix<double, 3, 6>* J) {
+  const Eigen::Vector3d pc = T * o.p_in_world;
+  if (pc.z() <= 1e-6) return false;
+  const double iz = 1.0 / pc.z();
+  const double inv_sigma = std::sqrt(o.inv_sigma2);
+  const bool with_depth = o.u_right >= 0.0;
+  e << (camera.fx * pc.x() * iz + camera.cx - o.uv.x()) * inv_sigma,
+      (camera.fy * pc.y() * iz + camera.cy - o.uv.y()) * inv_sigma,
+      with_depth ? stereo.DisparityResidual(iz, o.uv.x(), o.u_right) : 0.0;
+  if (J != nullptr) {
+    // d(residual)/d(p_in_cam), whitened; dp_in_cam = -[p_in_cam]x omega + v
+    Eigen::Matrix3d Jp;
+    Jp << camera.fx * iz * inv_sigma, 0, -camera.fx * pc.x() * iz * iz * inv_sigma,  //
+        0, camera.fy * iz * inv_sigma, -camera.fy * pc.y() * iz * iz * inv_sigma,     //
+        0, 0, with_depth ? -stereo.bf_px_m * iz * iz / stereo.disparity_sigma_px : 0.0;
+    J->leftCols<3>() = -Jp * Skew(pc);
+    J->rightCols<3>() = Jp;
+  }
+  return true;
+}
+
 }  // namespace
 
 void PoseOptimizerOptions::Validate() const {
@@ -44,9 +69,10 @@ void PoseOptimizerOptions::Validate() const {
 
 PoseOptimizationResult OptimizePose(const std::vector<PoseObservation>& observations,
                                     const Eigen::Isometry3d& initial_cam_from_world,
-                                    const PinholeCamera& camera, double bf,
+                                    const PinholeCamera& camera, const VirtualStereo& stereo,
                                     const PoseOptimizerOptions& options) {
   options.Validate();
+  stereo.Validate();
   const std::size_t n = observations.size();
   PoseOptimizationResult result;
   result.cam_from_world = initial_cam_from_world;
@@ -67,26 +93,13 @@ PoseOptimizationResult OptimizePose(const std::vector<PoseObservation>& observat
       for (std::size_t i = 0; i < n; ++i) {
         if (!result.inlier[i]) continue;
         const PoseObservation& o = observations[i];
-        const Eigen::Vector3d pc = T * o.p_in_world;
-        if (pc.z() <= 1e-6) continue;
-        const double iz = 1.0 / pc.z();
-        const double u = camera.fx * pc.x() * iz + camera.cx;
-        const double v = camera.fy * pc.y() * iz + camera.cy;
-        const bool stereo = o.u_right >= 0.0;
-        Eigen::Vector3d e(u - o.uv.x(), v - o.uv.y(), stereo ? (u - bf * iz) - o.u_right : 0.0);
-        Eigen::Matrix<double, 3, 3> Jp;
-        Jp << camera.fx * iz, 0, -camera.fx * pc.x() * iz * iz, 0, camera.fy * iz,
-            -camera.fy * pc.y() * iz * iz, camera.fx * iz, 0,
-            -camera.fx * pc.x() * iz * iz + bf * iz * iz;
+        Eigen::Vector3d e;
         Eigen::Matrix<double, 3, 6> J;
-        J.leftCols<3>() = -Jp * Skew(pc);
-        J.rightCols<3>() = Jp;
-        if (!stereo) J.row(2).setZero();
+        if (!Whitened(o, T, camera, stereo, e, &J)) continue;
         // Huber weight on the whitened residual
-        const double chi2 = o.inv_sigma2 * e.squaredNorm();
-        double w = o.inv_sigma2;
-        const double delta = stereo ? delta_stereo : delta_mono;
-        if (robust && chi2 > delta * delta) w *= delta / std::sqrt(chi2);
+        const double chi2 = e.squaredNorm();
+        const double delta = o.u_right >= 0.0 ? delta_stereo : delta_mono;
+        const double w = robust && chi2 > delta * delta ? delta / std::sqrt(chi2) : 1.0;
         H.noalias() += w * J.transpose() * J;
         g.noalias() += w * J.transpose() * e;
         ++used;
@@ -102,17 +115,9 @@ PoseOptimizationResult OptimizePose(const std::vector<PoseObservation>& observat
     int inliers = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const PoseObservation& o = observations[i];
-      const Eigen::Vector3d pc = T * o.p_in_world;
-      bool ok = pc.z() > 1e-6;
-      if (ok) {
-        const double iz = 1.0 / pc.z();
-        const double u = camera.fx * pc.x() * iz + camera.cx;
-        const double v = camera.fy * pc.y() * iz + camera.cy;
-        const bool stereo = o.u_right >= 0.0;
-        Eigen::Vector3d e(u - o.uv.x(), v - o.uv.y(), stereo ? (u - bf * iz) - o.u_right : 0.0);
-        const double chi2 = o.inv_sigma2 * e.squaredNorm();
-        ok = chi2 <= (stereo ? options.chi2_stereo : options.chi2_mono);
-      }
+      const double chi2_gate = o.u_right >= 0.0 ? options.chi2_stereo : options.chi2_mono;
+      Eigen::Vector3d e;
+      const bool ok = Whitened(o, T, camera, stereo, e, nullptr) && e.squaredNorm() <= chi2_gate;
       result.inlier[i] = ok;
       inliers += ok ? 1 : 0;
     }

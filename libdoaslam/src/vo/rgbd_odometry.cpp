@@ -42,6 +42,7 @@ void RgbdOdometryOptions::Validate() const {
   pose.Validate();
   ba.Validate();
   DOASLAM_CHECK_OPTION(kOwner, virtual_baseline_m, virtual_baseline_m > 0);
+  DOASLAM_CHECK_OPTION(kOwner, disparity_sigma_px, disparity_sigma_px > 0);
   DOASLAM_CHECK_OPTION(kOwner, close_depth_m, close_depth_m > 0);
   DOASLAM_CHECK_OPTION(kOwner, min_init_features, min_init_features >= 10);
   DOASLAM_CHECK_OPTION(kOwner, motion_radius_px, motion_radius_px > 0);
@@ -73,7 +74,8 @@ RgbdOdometry::RgbdOdometry(const PinholeCamera& camera, const RgbdOdometryOption
       options_(options),
       extractor_((options.Validate(), camera.Validate(), options.orb)),
       map_(static_cast<std::size_t>(options.keyframe_window)) {
-  bf_ = options_.virtual_baseline_m * camera_.fx;
+  stereo_ = {.bf_px_m = options_.virtual_baseline_m * camera_.fx,
+             .disparity_sigma_px = options_.disparity_sigma_px};
 }
 
 FrameResult RgbdOdometry::Track(const cv::Mat& image, const cv::Mat& depth_m, double t_s,
@@ -103,7 +105,7 @@ FrameResult RgbdOdometry::Track(const cv::Mat& image, const cv::Mat& depth_m, do
   result.stats.mask_lifted = mask_lifted_;
   const MaskedKeypoints masked = mask_lifted_ ? MaskedKeypoints::kFlag : options_.masked_keypoints;
   Frame frame =
-      MakeFrame(extractor_.Extract(gray, exclusion_mask, masked), depth_m, camera_, bf_, t_s);
+      MakeFrame(extractor_.Extract(gray, exclusion_mask, masked), depth_m, camera_, stereo_.bf_px_m, t_s);
   const auto t1 = Clock::now();
   result.stats.features =
       static_cast<int>(std::count(frame.in_mask.begin(), frame.in_mask.end(), false));
@@ -251,7 +253,7 @@ double RgbdOdometry::InsertKeyframe(Frame frame, const Tracked& tracked) {
   last_keyframe_frame_ = frame_index_;
   if (!options_.local_ba) return 0.0;
   const auto t0 = Clock::now();
-  RunLocalBa(map_, camera_, bf_, extractor_.Scales(), options_.ba);
+  RunLocalBa(map_, camera_, stereo_, extractor_.Scales(), options_.ba);
   return Ms(t0, Clock::now());
 }
 

@@ -69,7 +69,7 @@ int RgbdOdometry::Optimize(const Frame& frame, Tracked& tracked) const {
     return 0;
   }
   const PoseOptimizationResult r =
-      OptimizePose(obs, tracked.cam_from_world, camera_, bf_, options_.pose);
+      OptimizePose(obs, tracked.cam_from_world, camera_, stereo_, options_.pose);
   tracked.cam_from_world = r.cam_from_world;
   // outliers lose their match
   for (std::size_t i = 0; i < obs.size(); ++i) {
@@ -112,7 +112,8 @@ bool RgbdOdometry::TrackMotionModel(const Frame& frame, Tracked& tracked) const 
     if (p.bad) continue;
     Eigen::Vector2d uv;
     double u_right = 0.0;
-    if (!ProjectToFrame(camera_, bf_, frame, tracked.cam_from_world, p.p_in_world, &uv, &u_right)) {
+    if (!ProjectToFrame(camera_, stereo_.bf_px_m, frame, tracked.cam_from_world, p.p_in_world,
+                        &uv, &u_right)) {
       continue;
     }
     const int level = last_frame_.octave[k];
@@ -211,7 +212,8 @@ bool RgbdOdometry::TrackLocalMap(const Frame& frame, Tracked& tracked) {
     }
     Eigen::Vector2d uv;
     double u_right = 0.0;
-    if (!ProjectToFrame(camera_, bf_, frame, tracked.cam_from_world, p.p_in_world, &uv, &u_right)) {
+    if (!ProjectToFrame(camera_, stereo_.bf_px_m, frame, tracked.cam_from_world, p.p_in_world,
+                        &uv, &u_right)) {
       continue;
     }
     const Eigen::Vector3d ray = p.p_in_world - center;

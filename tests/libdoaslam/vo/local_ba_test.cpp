@@ -57,7 +57,7 @@ TEST(LocalBa, PullsAPerturbedKeyframeBackAndDropsAnOutlier) {
   kf1.cam_from_world.translation() += Eigen::Vector3d(0.01, -0.005, 0.008);
   map.AddKeyframe(std::move(kf1), cam, scales, 10.0, 0);
 
-  const LocalBaResult r = RunLocalBa(map, cam, kBf, scales);
+  const LocalBaResult r = RunLocalBa(map, cam, {.bf_px_m = kBf}, scales);
   ASSERT_TRUE(r.ran);
   EXPECT_EQ(r.num_residuals, 300);
   EXPECT_EQ(r.num_outliers, 1);
@@ -97,8 +97,8 @@ TEST(LocalBa, TheDisparitySigmaWeighsTheDepthsAgainstTheReprojections) {
     Keyframe kf1 = kf1_noisy;
     kf1.point_of_kp = map.Keyframes().front().point_of_kp;
     map.AddKeyframe(std::move(kf1), cam, scales, 10.0, 0);
-    const LocalBaResult r =
-        RunLocalBa(map, cam, kBf, scales, {.disparity_sigma_px = disparity_sigma_px});
+    const LocalBaResult r = RunLocalBa(
+        map, cam, {.bf_px_m = kBf, .disparity_sigma_px = disparity_sigma_px}, scales);
     EXPECT_EQ(r.num_outliers, 0);
     double sum_m = 0.0;
     const std::vector<int>& point_of_kp = map.Keyframes().front().point_of_kp;
@@ -122,13 +122,13 @@ TEST(LocalBa, OneKeyframeIsLeftAloneAndOptionsAreValidated) {
   LocalMap map(5);
   map.AddKeyframe(Observe(0, Eigen::Isometry3d::Identity(), {{0.1, 0.2, 2.0}}, cam), cam, {1.0},
                   10.0, 0);
-  EXPECT_FALSE(RunLocalBa(map, cam, kBf, {1.0}).ran);
+  EXPECT_FALSE(RunLocalBa(map, cam, {.bf_px_m = kBf}, {1.0}).ran);
   ExpectErrorContaining<ConfigError>(
       [] { LocalBaOptions{.fixed_keyframes = 0}.Validate(); },
       {"LocalBaOptions::fixed_keyframes = 0", "violated: fixed_keyframes >= 1"});
   ExpectErrorContaining<ConfigError>(
-      [] { LocalBaOptions{.disparity_sigma_px = 0.0}.Validate(); },
-      {"LocalBaOptions::disparity_sigma_px = 0", "violated: disparity_sigma_px > 0"});
+      [] { VirtualStereo{.disparity_sigma_px = 0.0}.Validate(); },
+      {"VirtualStereo::disparity_sigma_px = 0", "violated: disparity_sigma_px > 0"});
   // with local BA on, a window of no more keyframes than are held fixed would never refine one
   RgbdOdometryOptions odometry{.local_ba = true, .keyframe_window = 1};
   ExpectErrorContaining<ConfigError>(

@@ -31,12 +31,17 @@ inline constexpr double kMaxDepthScale = 1e6;
 struct Calibration {
   PinholeCamera camera;                 // colour camera; depth is registered to it
   double depth_scale = 5000.0;          // depth PNG value per metre, in [kMin, kMaxDepthScale]
+  // sigma of a depth's disparity bf/depth at the odometry's virtual baseline, in (0, 100] px:
+  // how far the odometry trusts the depths against the pixels (ALGORITHMS.md §6.4). 1 px suits a
+  // Kinect-class sensor whose depth and colour images are not synchronised (TUM RGB-D)
+  double depth_disparity_sigma_px = 1.0;
   std::optional<AudioFormat> audio;     // present when the sequence has audio
   std::optional<ArrayGeometry> array;   // microphone array in its own frame
   Eigen::Isometry3d cam_from_array = AzureKinectCamFromArray();  // T_cam_array
 
   /// Throws ConfigError for impossible values (via PinholeCamera/ArrayGeometry/AudioFormat::
-  /// Validate), a depth scale outside [kMinDepthScale, kMaxDepthScale], a channel count that
+  /// Validate), a depth scale outside [kMinDepthScale, kMaxDepthScale], a disparity sigma outside
+/// (0, 100] px, a channel count that
   /// differs from the array, or a non-rigid or non-finite T. Its Field() is the key path of the
   /// value in calibration.yaml ("camera.fx", "audio.channels", "array"), so that the reader
   /// reports the key's line.

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "doaslam/geometry/pinhole_camera.hpp"
+#include "doaslam/vo/virtual_stereo.hpp"
 
 namespace doaslam::vo {
 
@@ -36,11 +37,12 @@ struct PoseOptimizationResult {
 };
 
 /// Robust Gauss-Newton on SE(3) with the left perturbation [omega; v] (ALGORITHMS.md §6.4):
-/// reprojection residuals plus the virtual-right row u_R = u - bf/z, Huber with deltas sqrt(chi2),
-/// 4 rounds of inlier/outlier reclassification restarting from `initial_cam_from_world`.
+/// reprojection residuals over the octave sigma plus, with depth, `stereo`'s disparity residual,
+/// Huber with deltas sqrt(chi2), 4 rounds of inlier/outlier reclassification restarting from
+/// `initial_cam_from_world`.
 PoseOptimizationResult OptimizePose(const std::vector<PoseObservation>& observations,
                                     const Eigen::Isometry3d& initial_cam_from_world,
-                                    const PinholeCamera& camera, double bf,
+                                    const PinholeCamera& camera, const VirtualStereo& stereo,
                                     const PoseOptimizerOptions& options = {});
 
 }  // namespace doaslam::vo

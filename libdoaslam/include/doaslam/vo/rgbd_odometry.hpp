@@ -14,6 +14,7 @@
 #include "doaslam/vo/local_map.hpp"
 #include "doaslam/vo/orb_extractor.hpp"
 #include "doaslam/vo/pose_optimizer.hpp"
+#include "doaslam/vo/virtual_stereo.hpp"
 
 namespace doaslam::vo {
 
@@ -29,6 +30,7 @@ struct RgbdOdometryOptions {
   LocalBaOptions ba;                      // windowed bundle adjustment
   bool local_ba = false;                  // windowed BA at every new keyframe (ALGORITHMS.md §6.6)
   double virtual_baseline_m = 0.0773;     // bf / fx (ORB-SLAM2 TUM bf = 40 px m at fx 517)
+  double disparity_sigma_px = 1.0;        // sigma of a depth's disparity bf/depth (§6.4)
   double close_depth_m = 3.09;            // ThDepth: close/far split (40 baselines)
   int min_init_features = 500;            // keypoints with depth needed to initialise, times the
                                           // share of the image outside the exclusion mask (>= 0.2)
@@ -139,7 +141,7 @@ class RgbdOdometry {
 
   PinholeCamera camera_;
   RgbdOdometryOptions options_;
-  double bf_ = 0.0;
+  VirtualStereo stereo_;  // bf = virtual_baseline_m x fx
   OrbExtractor extractor_;
   LocalMap map_;
 
