@@ -65,7 +65,8 @@ void PrintSummary(const dataset::Sequence& seq, double max_diff_s) {
   out << "camera        " << cam.width << "x" << cam.height << ", fx " << Fmt("%.3f", cam.fx)
       << " fy " << Fmt("%.3f", cam.fy) << " cx " << Fmt("%.3f", cam.cx) << " cy "
       << Fmt("%.3f", cam.cy) << (cam.HasDistortion() ? ", with distortion" : ", no distortion")
-      << ", depth scale " << Fmt("%g", seq.GetCalibration().depth_scale) << "\n";
+      << ", depth scale " << Fmt("%g", seq.GetCalibration().depth_scale) << ", disparity sigma "
+      << Fmt("%g", seq.GetCalibration().depth_disparity_sigma_px) << " px\n";
   std::vector<double> rgb_t_s;
   for (const auto& e : rgb) rgb_t_s.push_back(e.t_s);
   const double dt = MedianInterval_s(rgb_t_s);

@@ -64,6 +64,7 @@ TEST(Cli, InfoSummarisesTheTumSlice) {
   const CliRun run = Doaslam("info " + kTumSlice.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_TRUE(Contains(run.output, "TUM freiburg1 intrinsics")) << run.output;
+  EXPECT_TRUE(Contains(run.output, "depth scale 5000, disparity sigma 1 px")) << run.output;
   EXPECT_TRUE(Contains(run.output, "rgb frames    120 over 3.968 s")) << run.output;
   EXPECT_TRUE(Contains(run.output, "depth frames  121")) << run.output;
   EXPECT_TRUE(Contains(run.output, "camera poses: 497")) << run.output;
