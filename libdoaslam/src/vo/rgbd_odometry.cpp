@@ -104,8 +104,8 @@ FrameResult RgbdOdometry::Track(const cv::Mat& image, const cv::Mat& depth_m, do
                                options_.min_free_map_points) < options_.min_free_map_points;
   result.stats.mask_lifted = mask_lifted_;
   const MaskedKeypoints masked = mask_lifted_ ? MaskedKeypoints::kFlag : options_.masked_keypoints;
-  Frame frame =
-      MakeFrame(extractor_.Extract(gray, exclusion_mask, masked), depth_m, camera_, stereo_.bf_px_m, t_s);
+  Frame frame = MakeFrame(extractor_.Extract(gray, exclusion_mask, masked), depth_m, camera_,
+                          stereo_.bf_px_m, t_s);
   const auto t1 = Clock::now();
   result.stats.features =
       static_cast<int>(std::count(frame.in_mask.begin(), frame.in_mask.end(), false));

@@ -41,10 +41,9 @@ struct Calibration {
 
   /// Throws ConfigError for impossible values (via PinholeCamera/ArrayGeometry/AudioFormat::
   /// Validate), a depth scale outside [kMinDepthScale, kMaxDepthScale], a disparity sigma outside
-/// (0, 100] px, a channel count that
-  /// differs from the array, or a non-rigid or non-finite T. Its Field() is the key path of the
-  /// value in calibration.yaml ("camera.fx", "audio.channels", "array"), so that the reader
-  /// reports the key's line.
+  /// (0, 100] px, a channel count that differs from the array, or a non-rigid or non-finite T. Its
+  /// Field() is the key path of the value in calibration.yaml ("camera.fx", "audio.channels",
+  /// "array"), so that the reader reports the key's line.
   void Validate() const;
 };
 
